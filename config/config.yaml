@@ -1,0 +1,71 @@
+# The paper's study: Lizard and Quadropod, every failure set with 0-3 broken modules,
+# PSO with 20 particles x 100 iterations, RRT-MP with K_max = 150, 20 runs per set and strategy.
+# Values marked "paper" are the paper's; every other value carries the reason it was chosen.
+# Lengths in the scene, the costs and the planner are in module sizes.
+
+seed: 2015                      # study seed; every job's randomness derives from it (the paper's year)
+robots: [lizard, quadropod]     # paper: the failure-recovery study's robots (Fig. 7)
+gallery: [lizard, quadropod, dog, sbot]   # robots modelled and drawn (Figs 5, 7, 11)
+robot_dir: config/robots        # where {robot}.yaml files live
+threads: 2                      # rollout threads per heavy job (Snakemake threads)
+
+module:
+  size: 0.1                     # m; CoSMO modules are ~0.1 m cubes
+  mass: 0.25                    # kg; a 0.1 m module with servo, battery and electronics
+  gap: 0.04                     # share of the size left between neighbouring halves, so idle neighbours never touch
+
+servo:
+  kp: 3.0                       # N m/rad; stiff enough to lift two modules at full amplitude, soft enough for dt below
+  kv: 0.05                      # N m s/rad; servo damping, removes joint chatter at contact
+  force_limit: 1.5              # N m; a hobby-grade servo's stall torque (Dynamixel AX-12 class)
+  range_deg: 90                 # each hinge turns +/-90 degrees
+  damping: 0.02                 # N m s/rad; gearbox friction
+  armature: 0.002               # kg m^2; gearbox reflected inertia, steadies the integrator
+
+physics:
+  timestep: 0.005               # s; end points at dt and dt/2 agree within 0.25 module size (README)
+  integrator: implicitfast      # stable with the servos' velocity damping at this step
+  friction: [1.0, 0.005, 0.0001]   # sliding, torsional, rolling; plastic on a hard floor
+
+cpg:
+  tau: 3.0                      # s; duration of one primitive: about 3 gait cycles at 1 Hz
+  amplitude: [0.0, 1.2]         # rad; A_i, up to ~70 degrees, inside the +/-90 degree range
+  offset: [-0.6, 0.6]           # rad; O_i, lets a joint bend to one side while it oscillates
+  frequency: [2.0, 12.0]        # rad/s; w_i, 0.3-1.9 Hz, what the servos can follow
+  phase: [0.0, 6.283185307179586]   # rad; phi_i, a full cycle
+
+pso:
+  particles: 20                 # paper
+  iterations: 100               # paper
+  inertia: 0.7298               # Clerc & Kennedy (2002) constriction chi; rule (1) alone diverges
+  phi1: 1.49618                 # chi * 2.05, cognitive weight (Clerc & Kennedy 2002)
+  phi2: 1.49618                 # chi * 2.05, social weight (Clerc & Kennedy 2002)
+  vmax: 0.2                     # velocity limit, share of each parameter's range (Eberhart & Shi 2000)
+
+primitives:
+  predefined: [left, forward, right, back]   # paper: move-left, move-forward, move-right, move-back
+  virtual_goal: 100.0           # module sizes; far enough that D - d measures progress in the direction
+  taskbased: 4                  # paper: K = 4 task-based primitives learned together
+
+failures:
+  levels: [0, 1, 2, 3]          # paper: i = 0..3 broken modules, every combination
+  sample: null                  # null = every combination (paper); an integer = a seeded sample per level
+
+scene:
+  start: {x: 0.0, y: 0.0, yaw: 0.0}   # module sizes, degrees
+  goal: {x: 16.0, y: 0.0}       # module sizes; far away, behind the wall (paper Fig. 8)
+  obstacles:                    # boxes in module sizes: a wall across the direct line to the goal
+    - {x: 8.0, y: 0.0, length: 1.0, width: 12.0, height: 2.0}
+  bounds: {x: [-4.0, 20.0], y: [-14.0, 14.0]}   # where q_rand is drawn; leaves room around the wall
+
+rrt:
+  k_max: 150                    # paper
+  d_goal: 1.0                   # paper: 1 module size
+  runs: 20                      # paper
+  p_random: 0.05                # p_r; rare random CPG settings add variety without drowning the primitives
+  goal_bias: 0.05               # share of q_rand placed on the goal; the usual RRT bias
+  cache: true                   # re-expanding a node with the same primitive is not simulated again
+  examples: {quadropod: [2-6]}  # trees saved for Fig. 8 (Quadropod, two broken modules)
+
+figures:
+  fig11: {quadropod: 2-6, lizard: 3-7, dog: 5-9}   # one failure set per row of Fig. 11

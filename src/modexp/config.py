@@ -1,0 +1,62 @@
+"""Checks of the study config that a JSON schema cannot express.
+
+The schema (workflow/schemas/config.schema.yaml, applied with snakemake.utils.validate)
+handles types, ranges, defaults and unknown keys; this module checks what needs the robots:
+that each robot file exists and parses, that ranges are ordered, and that the failure sets
+named for the figures exist.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from . import failure
+from .robot import Robot, RobotError, load_robot
+
+RANGES = ("amplitude", "offset", "frequency", "phase")
+
+
+class ConfigError(ValueError):
+    """A config value that cannot work; the message names the key."""
+
+
+def robot_path(config: dict, name: str) -> Path:
+    return Path(config["robot_dir"]) / f"{name}.yaml"
+
+
+def study_robots(config: dict) -> list[str]:
+    """Every robot the workflow touches: the study's, the gallery's and the figures'."""
+    names = list(config["robots"]) + list(config["gallery"]) + list(config["figures"]["fig11"])
+    return list(dict.fromkeys(names))
+
+
+def check(config: dict) -> dict[str, Robot]:
+    """Raise ConfigError naming the key of the first problem; return the parsed robots."""
+    for key in RANGES:
+        lo, hi = config["cpg"][key]
+        if lo > hi:
+            raise ConfigError(f"cpg.{key}: lower bound {lo} is above upper bound {hi}")
+    for axis in ("x", "y"):
+        lo, hi = config["scene"]["bounds"][axis]
+        if lo >= hi:
+            raise ConfigError(f"scene.bounds.{axis}: lower bound {lo} is not below upper bound {hi}")
+    robots = {}
+    for name in study_robots(config):
+        try:
+            robots[name] = load_robot(robot_path(config, name))
+        except RobotError as err:
+            raise ConfigError(f"robot {name!r}: {err}") from None
+    for name in config["robots"]:
+        too_many = [i for i in config["failures"]["levels"] if i > robots[name].m]
+        if too_many:
+            raise ConfigError(f"failures.levels: {too_many} broken modules exceed the {robots[name].m} modules of {name}")
+    for key, table in (("rrt.examples", config["rrt"]["examples"]), ("figures.fig11", config["figures"]["fig11"])):
+        for name, sets in table.items():
+            if name not in robots:
+                raise ConfigError(f"{key}.{name}: not a robot of this study")
+            for text in [sets] if isinstance(sets, str) else sets:
+                try:
+                    failure.parse(text, robots[name].m)
+                except ValueError as err:
+                    raise ConfigError(f"{key}.{name}: {err}") from None
+    return robots

@@ -1,0 +1,127 @@
+"""Batched physics: many (start state, control array, failure) triples in one mujoco.rollout call.
+
+Python never runs inside the physics loop. A failure is data: each failure set gets a copy
+of the one compiled model with its joints' lock constraints switched on, and a batch is
+simply a list of models, so one call can mix failure sets. Infeasible outcomes (turned
+over, touched an obstacle, diverged) are flagged, never raised.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+from .failure import Failure
+from .model import CONTACT_SENSOR, joint_qpos
+
+STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+# The lock constraints' switches travel with the controls: rollout leaves eq_active alone
+# otherwise, so a thread's MjData would keep the last rollout's failure.
+CONTROL = mujoco.mjtState.mjSTATE_CTRL | mujoco.mjtState.mjSTATE_EQ_ACTIVE
+
+FEASIBLE, TURNED_OVER, TOUCHED_OBSTACLE, DIVERGED = 0, 1, 2, 3
+REASONS = {FEASIBLE: "feasible", TURNED_OVER: "turned over", TOUCHED_OBSTACLE: "touched an obstacle", DIVERGED: "diverged"}
+
+
+@dataclass
+class Outcome:
+    """What the costs and the planner need from a batch of rollouts."""
+
+    end_state: np.ndarray  # (batch, nstate) full physics state after tau
+    pivot: np.ndarray  # (batch, steps + 1, 3) pivot position, start included
+    heading: np.ndarray  # (batch,) pivot yaw at the end, rad
+    joints: np.ndarray  # (batch, steps + 1, m) joint angles in module order, rad
+    reason: np.ndarray  # (batch,) FEASIBLE or why not
+
+    @property
+    def feasible(self) -> np.ndarray:
+        return self.reason == FEASIBLE
+
+
+class Simulator:
+    """One compiled model, a persistent rollout thread pool, and the failures' model copies."""
+
+    def __init__(self, model: mujoco.MjModel, nthread: int = 1):
+        self.model = model
+        self.nthread = max(1, int(nthread))
+        self.pool = rollout.Rollout(nthread=self.nthread if self.nthread > 1 else 0)
+        self.datas = [mujoco.MjData(model) for _ in range(self.nthread)]
+        self.nstate = mujoco.mj_stateSize(model, STATE)
+        self._failed_models: dict[Failure, mujoco.MjModel] = {Failure(): model}
+        sensor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, CONTACT_SENSOR)
+        self._contact = model.sensor_adr[sensor] if sensor >= 0 else None
+        self.joint_qpos = joint_qpos(model, model.nu)
+        self.simulations = 0
+        self.steps = 0
+
+    def close(self):
+        self.pool.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def initial_state(self) -> np.ndarray:
+        """The model's start pose (the scene's start), at rest, joints at 0."""
+        data = mujoco.MjData(self.model)
+        mujoco.mj_forward(self.model, data)
+        state = np.empty(self.nstate)
+        mujoco.mj_getState(self.model, data, state, STATE)
+        return state
+
+    def model_for(self, failure: Failure) -> mujoco.MjModel:
+        """The compiled model with the failure's joints locked at their stuck angles."""
+        if failure not in self._failed_models:
+            failed = copy.copy(self.model)
+            for joint, angle in zip(failure.joints, failure.angles):
+                failed.eq_active0[joint] = 1
+                failed.eq_data[joint, :] = 0
+                failed.eq_data[joint, 0] = angle
+            self._failed_models[failure] = failed
+        return self._failed_models[failure]
+
+    def run(self, states: np.ndarray, controls: np.ndarray, failures) -> Outcome:
+        """Roll out a batch. `failures` is one Failure for the whole batch or one per rollout."""
+        states = np.atleast_2d(np.asarray(states, dtype=float))
+        controls = np.array(controls, dtype=float)
+        batch, nstep = controls.shape[0], controls.shape[1]
+        if states.shape[0] == 1 and batch > 1:
+            states = np.repeat(states, batch, axis=0)
+        if isinstance(failures, Failure):
+            failures = [failures] * batch
+        locks = np.zeros((batch, nstep, self.model.neq))
+        for k, failure in enumerate(failures):  # a stuck joint is locked and ignores its control
+            for joint, angle in zip(failure.joints, failure.angles):
+                controls[k, :, joint] = angle
+                locks[k, :, joint] = 1
+        models = [self.model_for(f) for f in failures]
+        with np.errstate(all="ignore"):
+            state, sensordata = self.pool.rollout(models, self.datas, states, np.concatenate([controls, locks], axis=2),
+                                                  control_spec=CONTROL)
+        self.simulations += batch
+        self.steps += batch * nstep
+        return self._outcome(states, state, sensordata)
+
+    def _outcome(self, start: np.ndarray, state: np.ndarray, sensordata: np.ndarray) -> Outcome:
+        qpos = slice(1, 1 + self.model.nq)  # the full physics state starts with time
+        trajectory = np.concatenate([start[:, None, :], state], axis=1)
+        pos = trajectory[:, :, qpos][:, :, 0:3]
+        quat = trajectory[:, :, qpos][:, :, 3:7]
+        reason = np.full(state.shape[0], FEASIBLE)
+        if self._contact is not None:
+            reason[(sensordata[:, :, self._contact] > 0).any(axis=1)] = TOUCHED_OBSTACLE
+        up_z = 1.0 - 2.0 * (quat[:, :, 1] ** 2 + quat[:, :, 2] ** 2)
+        reason[(up_z < 0).any(axis=1)] = TURNED_OVER
+        time = trajectory[:, :, 0]
+        diverged = ~np.isfinite(trajectory).all(axis=(1, 2)) | (np.diff(time, axis=1) <= 0).any(axis=1)
+        reason[diverged] = DIVERGED
+        w, x, y, z = (quat[:, -1, k] for k in range(4))
+        heading = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+        return Outcome(end_state=state[:, -1, :].copy(), pivot=pos, heading=heading,
+                       joints=trajectory[:, :, 1 + self.joint_qpos], reason=reason)

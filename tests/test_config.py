@@ -1,0 +1,61 @@
+import copy
+import subprocess
+import sys
+
+import pytest
+import yaml
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import validate
+
+from modexp.config import ConfigError, check
+
+from conftest import ROOT, SCHEMA
+
+
+def test_paper_config_has_the_papers_numbers(paper_config):
+    c = paper_config
+    assert c["robots"] == ["lizard", "quadropod"]
+    assert (c["pso"]["particles"], c["pso"]["iterations"]) == (20, 100)
+    assert c["primitives"]["predefined"] == ["left", "forward", "right", "back"]
+    assert c["primitives"]["taskbased"] == 4
+    assert c["failures"] == {"levels": [0, 1, 2, 3], "sample": None}
+    assert (c["rrt"]["k_max"], c["rrt"]["runs"], c["rrt"]["d_goal"]) == (150, 20, 1.0)
+    check(c)
+
+
+@pytest.mark.parametrize("edit,key", [
+    (lambda c: c["pso"].update(particles=-3), "particles"),
+    (lambda c: c["pso"].update(particles="many"), "particles"),
+    (lambda c: c["rrt"].update(k_max=0), "k_max"),
+    (lambda c: c["cpg"].update(tempo=1), "tempo"),
+    (lambda c: c.update(colour="red"), "colour"),
+])
+def test_schema_refuses_bad_values_naming_the_key(paper_config, edit, key):
+    config = copy.deepcopy(paper_config)
+    edit(config)
+    with pytest.raises(WorkflowError, match=key):
+        validate(config, str(SCHEMA))
+
+
+@pytest.mark.parametrize("edit,key", [
+    (lambda c: c["cpg"].update(amplitude=[1.0, 0.5]), "cpg.amplitude"),
+    (lambda c: c.update(robots=["octopus"]), "octopus"),
+    (lambda c: c["failures"].update(levels=[0, 10]), "failures.levels"),
+    (lambda c: c["rrt"].update(examples={"quadropod": ["9-2"]}), "rrt.examples.quadropod"),
+])
+def test_semantic_checks_name_the_key(paper_config, edit, key):
+    config = copy.deepcopy(paper_config)
+    edit(config)
+    with pytest.raises(ConfigError, match=key):
+        check(config)
+
+
+def test_negative_particle_count_stops_snakemake_before_any_job(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump({"pso": {"particles": -5}}))
+    run = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--configfile", str(bad), "--directory", str(tmp_path),
+                          "--snakefile", str(ROOT / "Snakefile")], capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode != 0
+    out = run.stdout + run.stderr
+    assert "particles" in out and "-5" in out
+    assert not (tmp_path / "results").exists()

@@ -1,0 +1,16 @@
+# Stage 1: robot file -> MuJoCo model of the robot in the scene, and its schematic.
+
+
+rule model:
+    input:
+        robot=robot_file,
+    output:
+        xml="results/models/{robot}.xml",
+        schematic="results/models/{robot}.png",
+    params:
+        settings=lambda wildcards: settings("module", "servo", "physics", "scene"),
+    log:
+        "results/logs/model/{robot}.log",
+    shell:
+        "{PY} -m modexp model --robot {input.robot} --settings {params.settings:q}"
+        " --xml {output.xml} --schematic {output.schematic} > {log} 2>&1"

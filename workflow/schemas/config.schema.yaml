@@ -1,0 +1,170 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: modexp study configuration (see config/config.yaml for the reason behind each value)
+type: object
+additionalProperties: false
+definitions:
+  range:
+    type: array
+    items: {type: number}
+    minItems: 2
+    maxItems: 2
+  name:
+    type: string
+    pattern: "^[a-z0-9_]+$"
+properties:
+  seed: {type: integer, minimum: 0, default: 2015}
+  robots:
+    type: array
+    items: {$ref: "#/definitions/name"}
+    minItems: 1
+    uniqueItems: true
+  gallery:
+    type: array
+    items: {$ref: "#/definitions/name"}
+    uniqueItems: true
+    default: []
+  robot_dir: {type: string, default: config/robots}
+  threads: {type: integer, minimum: 1, default: 2}
+  module:
+    type: object
+    additionalProperties: false
+    properties:
+      size: {type: number, exclusiveMinimum: 0, default: 0.1}
+      mass: {type: number, exclusiveMinimum: 0, default: 0.25}
+      gap: {type: number, minimum: 0, exclusiveMaximum: 0.5, default: 0.04}
+    default: {}
+  servo:
+    type: object
+    additionalProperties: false
+    properties:
+      kp: {type: number, exclusiveMinimum: 0, default: 3.0}
+      kv: {type: number, minimum: 0, default: 0.05}
+      force_limit: {type: number, exclusiveMinimum: 0, default: 1.5}
+      range_deg: {type: number, exclusiveMinimum: 0, maximum: 180, default: 90}
+      damping: {type: number, minimum: 0, default: 0.02}
+      armature: {type: number, minimum: 0, default: 0.002}
+    default: {}
+  physics:
+    type: object
+    additionalProperties: false
+    properties:
+      timestep: {type: number, exclusiveMinimum: 0, maximum: 0.05, default: 0.005}
+      integrator: {enum: [Euler, RK4, implicit, implicitfast], default: implicitfast}
+      friction:
+        type: array
+        items: {type: number, minimum: 0}
+        minItems: 3
+        maxItems: 3
+        default: [1.0, 0.005, 0.0001]
+    default: {}
+  cpg:
+    type: object
+    additionalProperties: false
+    properties:
+      tau: {type: number, exclusiveMinimum: 0, default: 3.0}
+      amplitude: {$ref: "#/definitions/range", default: [0.0, 1.2]}
+      offset: {$ref: "#/definitions/range", default: [-0.6, 0.6]}
+      frequency: {$ref: "#/definitions/range", default: [2.0, 12.0]}
+      phase: {$ref: "#/definitions/range", default: [0.0, 6.283185307179586]}
+    default: {}
+  pso:
+    type: object
+    additionalProperties: false
+    properties:
+      particles: {type: integer, minimum: 1, default: 20}
+      iterations: {type: integer, minimum: 1, default: 100}
+      inertia: {type: number, minimum: 0, maximum: 1, default: 0.7298}
+      phi1: {type: number, minimum: 0, default: 1.49618}
+      phi2: {type: number, minimum: 0, default: 1.49618}
+      vmax: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2}
+    default: {}
+  primitives:
+    type: object
+    additionalProperties: false
+    properties:
+      predefined:
+        type: array
+        items: {enum: [left, forward, right, back]}
+        minItems: 1
+        uniqueItems: true
+        default: [left, forward, right, back]
+      virtual_goal: {type: number, exclusiveMinimum: 0, default: 100.0}
+      taskbased: {type: integer, minimum: 1, default: 4}
+    default: {}
+  failures:
+    type: object
+    additionalProperties: false
+    properties:
+      levels:
+        type: array
+        items: {type: integer, minimum: 0}
+        minItems: 1
+        uniqueItems: true
+        default: [0, 1, 2, 3]
+      sample: {type: [integer, "null"], minimum: 1, default: null}
+    default: {}
+  scene:
+    type: object
+    additionalProperties: false
+    required: [start, goal, bounds]
+    properties:
+      start:
+        type: object
+        additionalProperties: false
+        required: [x, y]
+        properties:
+          x: {type: number}
+          y: {type: number}
+          yaw: {type: number, default: 0.0}
+      goal:
+        type: object
+        additionalProperties: false
+        required: [x, y]
+        properties:
+          x: {type: number}
+          y: {type: number}
+      obstacles:
+        type: array
+        default: []
+        items:
+          type: object
+          additionalProperties: false
+          required: [x, y, length, width]
+          properties:
+            x: {type: number}
+            y: {type: number}
+            length: {type: number, exclusiveMinimum: 0}
+            width: {type: number, exclusiveMinimum: 0}
+            height: {type: number, exclusiveMinimum: 0, default: 2.0}
+      bounds:
+        type: object
+        additionalProperties: false
+        required: [x, y]
+        properties:
+          x: {$ref: "#/definitions/range"}
+          y: {$ref: "#/definitions/range"}
+  rrt:
+    type: object
+    additionalProperties: false
+    properties:
+      k_max: {type: integer, minimum: 1, default: 150}
+      d_goal: {type: number, exclusiveMinimum: 0, default: 1.0}
+      runs: {type: integer, minimum: 1, default: 20}
+      p_random: {type: number, minimum: 0, maximum: 1, default: 0.05}
+      goal_bias: {type: number, minimum: 0, maximum: 1, default: 0.05}
+      cache: {type: boolean, default: true}
+      examples:
+        type: object
+        additionalProperties: {type: array, items: {type: string}}
+        default: {}
+    default: {}
+  figures:
+    type: object
+    additionalProperties: false
+    properties:
+      fig11:
+        type: object
+        additionalProperties: {type: string}
+        default: {}
+    default: {}
+required: [robots, scene]
