@@ -1,5 +1,6 @@
 # modexp: the study "Automatic learning of motion primitives for modular robots" as a workflow.
 # Each stage is one file in workflow/rules; every rule is thin and calls the modexp package.
+# Targets: all (default), models, learn, trials; see the README for partial runs.
 from snakemake.utils import min_version
 
 min_version("9.0")
@@ -10,9 +11,13 @@ configfile: os.path.join(workflow.basedir, "config/config.yaml")
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/model.smk"
+include: "workflow/rules/learn.smk"
+include: "workflow/rules/evaluate.smk"
 
 
 rule all:
+    default_target: True
     input:
-        models=expand("results/models/{robot}.xml", robot=MODELLED),
-        schematics=expand("results/models/{robot}.png", robot=MODELLED),
+        rules.models.input,
+        rules.learn.input,
+        rules.trials.input,

@@ -16,22 +16,22 @@ module:
 
 servo:
   kp: 3.0                       # N m/rad; stiff enough to lift two modules at full amplitude, soft enough for dt below
-  kv: 0.05                      # N m s/rad; servo damping, removes joint chatter at contact
-  force_limit: 1.5              # N m; a hobby-grade servo's stall torque (Dynamixel AX-12 class)
+  kv: 0.1                       # N m s/rad; servo damping, removes joint chatter at contact
+  force_limit: 1.0              # N m; a hobby-grade servo's torque under load (Dynamixel AX-12 class)
   range_deg: 90                 # each hinge turns +/-90 degrees
   damping: 0.02                 # N m s/rad; gearbox friction
-  armature: 0.002               # kg m^2; gearbox reflected inertia, steadies the integrator
+  armature: 0.01                # kg m^2; gearbox reflected inertia; makes gaits less sensitive to dt
 
 physics:
-  timestep: 0.005               # s; end points at dt and dt/2 agree within 0.25 module size (README)
+  timestep: 0.01                # s; dt/2 moves the healthy primitives' end points by little (README)
   integrator: implicitfast      # stable with the servos' velocity damping at this step
   friction: [1.0, 0.005, 0.0001]   # sliding, torsional, rolling; plastic on a hard floor
 
 cpg:
-  tau: 3.0                      # s; duration of one primitive: about 3 gait cycles at 1 Hz
-  amplitude: [0.0, 1.2]         # rad; A_i, up to ~70 degrees, inside the +/-90 degree range
+  tau: 2.0                      # s; one primitive moves ~3 module sizes: steps fine enough for a 1-size goal
+  amplitude: [0.0, 1.0]         # rad; A_i, up to ~57 degrees, inside the +/-90 degree range
   offset: [-0.6, 0.6]           # rad; O_i, lets a joint bend to one side while it oscillates
-  frequency: [2.0, 12.0]        # rad/s; w_i, 0.3-1.9 Hz, what the servos can follow
+  frequency: [1.0, 4.0]         # rad/s; w_i, 0.16-0.64 Hz: slow gaits, no hopping (faster ones jump and slide)
   phase: [0.0, 6.283185307179586]   # rad; phi_i, a full cycle
 
 pso:
@@ -53,10 +53,10 @@ failures:
 
 scene:
   start: {x: 0.0, y: 0.0, yaw: 0.0}   # module sizes, degrees
-  goal: {x: 16.0, y: 0.0}       # module sizes; far away, behind the wall (paper Fig. 8)
+  goal: {x: 20.0, y: 0.0}       # module sizes; far away, behind the wall (paper Fig. 8)
   obstacles:                    # boxes in module sizes: a wall across the direct line to the goal
-    - {x: 8.0, y: 0.0, length: 1.0, width: 12.0, height: 2.0}
-  bounds: {x: [-4.0, 20.0], y: [-14.0, 14.0]}   # where q_rand is drawn; leaves room around the wall
+    - {x: 10.0, y: 0.0, length: 1.0, width: 12.0, height: 2.0}   # far enough that learning never reaches it
+  bounds: {x: [-4.0, 24.0], y: [-14.0, 14.0]}   # where q_rand is drawn; leaves room around the wall
 
 rrt:
   k_max: 150                    # paper

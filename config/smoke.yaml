@@ -1,7 +1,5 @@
 # The smoke study: every stage and figure of the workflow on a tiny budget, in a few minutes.
 # It overlays config/config.yaml; the numbers are far too small for science, only for tests.
-physics:
-  timestep: 0.01                # coarse, for speed
 cpg:
   tau: 1.0                      # short primitives, for speed
 pso:
@@ -13,4 +11,3 @@ failures:
 rrt:
   k_max: 8
   runs: 2
-  examples: {quadropod: [2-6]}

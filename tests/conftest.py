@@ -37,3 +37,20 @@ def paper_config():
 @pytest.fixture(scope="session")
 def smoke_config():
     return load_config("smoke.yaml")
+
+
+def build_learner(config: dict, robot: str, tmp_dir: Path, threads: int = 1):
+    from modexp.model import model_xml
+    from modexp.primitive import Learner
+    from modexp.robot import load_robot
+
+    path = Path(tmp_dir) / f"{robot}.xml"
+    path.write_text(model_xml(load_robot(ROOT / "config/robots" / f"{robot}.yaml"), config))
+    return Learner.open(path, config, threads)
+
+
+@pytest.fixture(scope="session")
+def quadropod(smoke_config, tmp_path_factory):
+    learner = build_learner(smoke_config, "quadropod", tmp_path_factory.mktemp("models"))
+    yield learner
+    learner.sim.close()

@@ -37,6 +37,77 @@ def cmd_model(args) -> None:
         schematic.save(robot, tmp)
 
 
+def _logging() -> None:
+    import logging
+
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(message)s", stream=sys.stderr, force=True)
+
+
+def _open(args):
+    """The stage's learner (model in simulation) and failure set, from the common arguments."""
+    from . import failure as failures
+    from .primitive import Learner
+
+    _logging()
+    learner = Learner.open(args.model, _settings(args.settings), args.threads)
+    return learner, failures.parse(args.broken, learner.m)
+
+
+def _learn(args, kind: str) -> None:
+    from .io import read_json, write_json
+    from .primitive import learn_predefined, learn_taskbased, parameters, seed_for
+
+    learner, failure = _open(args)
+    settings = learner.settings
+    seed = seed_for(settings["seed"], args.robot, failure.name, kind)
+    if kind == "predefined":
+        result = learn_predefined(learner, failure, seed)
+    elif kind == "adapted":
+        result = learn_predefined(learner, failure, seed, start=parameters(read_json(args.start)))
+        result["kind"] = "adapted"
+    else:
+        result = learn_taskbased(learner, failure, seed)
+    result.update(robot=args.robot, seed={"study": settings["seed"], "spawn_key": list(seed.spawn_key)})
+    learner.sim.close()
+    write_json(args.out, result)
+
+
+def cmd_evaluate(args) -> None:
+    from .evaluation import evaluate, execute
+    from .io import atomic_path, read_json, write_json
+
+    learner, failure = _open(args)
+    primitives = read_json(args.primitives)
+    trials, plans, tree = evaluate(learner, primitives, failure, args.robot, args.strategy)
+    executed = execute(learner, primitives, failure)
+    learner.sim.close()
+    write_json(args.details, {"robot": args.robot, "strategy": args.strategy, "broken": failure.name,
+                              "primitives": executed, "plans": plans, "tree": tree})
+    with atomic_path(args.out) as tmp:
+        trials.to_csv(tmp, index=False)
+    print(f"{args.robot} {args.strategy} {failure.name}: s-ratio {100 * trials.success.mean():.0f} %, "
+          f"mean planning time {trials.wall_time.mean():.2f} s", file=sys.stderr)
+
+
+def cmd_execute(args) -> None:
+    from .evaluation import execute
+    from .io import read_json, write_json
+
+    learner, failure = _open(args)
+    primitives = read_json(args.primitives)
+    executed = execute(learner, primitives, failure)
+    learner.sim.close()
+    write_json(args.out, {"robot": args.robot, "strategy": args.strategy, "broken": failure.name, "primitives": executed})
+
+
+def _run_args(p, what: str) -> None:
+    p.add_argument("--model", required=True, help="MJCF from the model stage")
+    p.add_argument("--robot", required=True, help="robot name (part of the seed)")
+    p.add_argument("--broken", default="none", help="failure set name: none, 3, 3-7-12")
+    p.add_argument("--settings", required=True, help=f"JSON: {what}")
+    p.add_argument("--threads", type=int, default=1, help="rollout threads")
+
+
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(prog="modexp", description=__doc__.splitlines()[0])
     sub = top.add_subparsers(dest="command", required=True)
@@ -46,6 +117,25 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--xml", required=True, help="output MJCF path")
     p.add_argument("--schematic", required=True, help="output PNG path")
     p.set_defaults(func=cmd_model)
+    for kind, text in (("predefined", "the predefined primitives (D - d) on a robot"),
+                       ("adapted", "the predefined primitives re-optimised with a failure (strategy a)"),
+                       ("taskbased", "K task-based primitives learned together with a failure (strategy m)")):
+        p = sub.add_parser(kind, help=text)
+        _run_args(p, "seed, module, cpg, pso, primitives sections")
+        p.add_argument("--out", required=True, help="output JSON")
+        if kind == "adapted":
+            p.add_argument("--start", required=True, help="the healthy robot's predefined.json")
+        p.set_defaults(func=lambda args, kind=kind: _learn(args, kind))
+    for name, text, func in (("evaluate", "RRT-MP runs of one strategy on one failure set", cmd_evaluate),
+                             ("execute", "a strategy's primitives once from the start, with the failure", cmd_execute)):
+        p = sub.add_parser(name, help=text)
+        _run_args(p, "seed, module, cpg, primitives, rrt, scene sections")
+        p.add_argument("--strategy", required=True, choices=["r", "a", "m"])
+        p.add_argument("--primitives", required=True, help="the strategy's primitives JSON")
+        p.add_argument("--out", required=True, help="output CSV (evaluate) or JSON (execute)")
+        if name == "evaluate":
+            p.add_argument("--details", required=True, help="output JSON: plans, run 0's tree, executed primitives")
+        p.set_defaults(func=func)
     return top
 
 

@@ -32,3 +32,22 @@ def settings(*sections):
 wildcard_constraints:
     robot="[a-z0-9_]+",
     broken="none|[0-9]+(-[0-9]+)*",
+
+
+def study_sets(robot):
+    """The failure sets evaluated for a study robot: every combination per level (or the
+    config's seeded sample), plus the sets the figures need as examples."""
+    m = ROBOTS[robot].m
+    sets = failure.failure_sets(m, config["failures"]["levels"], config["failures"]["sample"], config["seed"])
+    extra = list(config["rrt"]["examples"].get(robot, []))
+    if robot in config["figures"]["fig11"]:
+        extra.append(config["figures"]["fig11"][robot])
+    return sets + [s for s in dict.fromkeys(extra) if s not in sets]
+
+
+SETS = {robot: study_sets(robot) for robot in STUDY}
+
+
+def per_set(pattern, strategies=("r", "a", "m")):
+    """`pattern` expanded over every study robot, its failure sets and the strategies."""
+    return [pattern.format(robot=r, broken=b, strategy=s) for r in STUDY for b in SETS[r] for s in strategies]

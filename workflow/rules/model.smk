@@ -14,3 +14,9 @@ rule model:
     shell:
         "{PY} -m modexp model --robot {input.robot} --settings {params.settings:q}"
         " --xml {output.xml} --schematic {output.schematic} > {log} 2>&1"
+
+
+rule models:
+    input:
+        expand("results/models/{robot}.xml", robot=MODELLED),
+        expand("results/models/{robot}.png", robot=MODELLED),

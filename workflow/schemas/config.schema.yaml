@@ -38,17 +38,17 @@ properties:
     additionalProperties: false
     properties:
       kp: {type: number, exclusiveMinimum: 0, default: 3.0}
-      kv: {type: number, minimum: 0, default: 0.05}
-      force_limit: {type: number, exclusiveMinimum: 0, default: 1.5}
+      kv: {type: number, minimum: 0, default: 0.1}
+      force_limit: {type: number, exclusiveMinimum: 0, default: 1.0}
       range_deg: {type: number, exclusiveMinimum: 0, maximum: 180, default: 90}
       damping: {type: number, minimum: 0, default: 0.02}
-      armature: {type: number, minimum: 0, default: 0.002}
+      armature: {type: number, minimum: 0, default: 0.01}
     default: {}
   physics:
     type: object
     additionalProperties: false
     properties:
-      timestep: {type: number, exclusiveMinimum: 0, maximum: 0.05, default: 0.005}
+      timestep: {type: number, exclusiveMinimum: 0, maximum: 0.05, default: 0.01}
       integrator: {enum: [Euler, RK4, implicit, implicitfast], default: implicitfast}
       friction:
         type: array
@@ -61,10 +61,10 @@ properties:
     type: object
     additionalProperties: false
     properties:
-      tau: {type: number, exclusiveMinimum: 0, default: 3.0}
-      amplitude: {$ref: "#/definitions/range", default: [0.0, 1.2]}
+      tau: {type: number, exclusiveMinimum: 0, default: 2.0}
+      amplitude: {$ref: "#/definitions/range", default: [0.0, 1.0]}
       offset: {$ref: "#/definitions/range", default: [-0.6, 0.6]}
-      frequency: {$ref: "#/definitions/range", default: [2.0, 12.0]}
+      frequency: {$ref: "#/definitions/range", default: [1.0, 4.0]}
       phase: {$ref: "#/definitions/range", default: [0.0, 6.283185307179586]}
     default: {}
   pso:

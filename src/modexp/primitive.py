@@ -1,0 +1,172 @@
+"""Learning motion primitives with PSO (paper Sec. IV and V-A).
+
+Three stages share one loop: the predefined primitives on the healthy robot, the same
+primitives re-optimised with a failure (strategy a), and K task-based primitives learned
+together with a failure (strategy m). Every PSO iteration is one batch of rollouts: the
+four predefined swarms, or the K primitives of every task-based particle, together.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+import zlib
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from . import cost, cpg
+from .failure import Failure
+from .pso import PSO
+from .simulation import REASONS, Simulator
+
+log = logging.getLogger("modexp")
+TRAJECTORY_STRIDE = 5  # keep every 5th pivot position in the JSON: smooth enough to draw
+
+
+def seed_for(study_seed: int, *keys) -> np.random.SeedSequence:
+    """Randomness of one job, from (study seed, robot, failure set, strategy, run): stable
+    across processes, thread counts and job order."""
+    return np.random.SeedSequence(study_seed, spawn_key=[zlib.crc32(str(k).encode()) for k in keys])
+
+
+@dataclass
+class Learner:
+    """A robot model in simulation, with the CPG settings that turn x^p into controls."""
+
+    sim: Simulator
+    settings: dict
+    start: np.ndarray  # full physics start state
+
+    @classmethod
+    def open(cls, model_path: str, settings: dict, threads: int = 1) -> "Learner":
+        model = mujoco.MjModel.from_xml_path(str(model_path))
+        sim = Simulator(model, threads)
+        return cls(sim, settings, sim.initial_state())
+
+    @property
+    def m(self) -> int:
+        return self.sim.model.nu
+
+    @property
+    def size(self) -> float:
+        return self.settings["module"]["size"]
+
+    @property
+    def nstep(self) -> int:
+        return cpg.steps(self.settings["cpg"], self.sim.model.opt.timestep)
+
+    def bounds(self):
+        return cpg.bounds(self.m, self.settings["cpg"])
+
+    def controls(self, x: np.ndarray) -> np.ndarray:
+        limit = float(self.sim.model.jnt_range[:, 1].max())
+        return cpg.control(x, self.nstep, self.sim.model.opt.timestep, limit)
+
+    def simulate(self, x: np.ndarray, failure: Failure, states=None):
+        states = self.start if states is None else states
+        return self.sim.run(states, self.controls(x), failure)
+
+    def start_pivot(self) -> np.ndarray:
+        return self.start[1:4] / self.size
+
+    def start_heading(self) -> float:
+        w, _, _, z = self.start[4:8]
+        return float(2 * np.arctan2(z, w))
+
+    def describe(self, names, x: np.ndarray, outcome, costs) -> list[dict]:
+        """What a primitive's JSON holds: parameters, cost, end pose and pivot trajectory."""
+        out = []
+        for k, name in enumerate(names):
+            end = outcome.pivot[k, -1] / self.size
+            out.append({
+                "name": name,
+                "params": np.asarray(x[k]).reshape(self.m, 4).tolist(),
+                "cost": float(costs[k]),
+                "feasible": bool(outcome.feasible[k]),
+                "reason": REASONS[int(outcome.reason[k])],
+                "end_pose": {"x": end[0], "y": end[1], "z": end[2], "yaw": float(outcome.heading[k])},
+                "displacement": float(np.linalg.norm(end[:2] - self.start_pivot()[:2])),
+                "trajectory": (outcome.pivot[k, ::TRAJECTORY_STRIDE, :2] / self.size).round(4).tolist(),
+            })
+        return out
+
+
+def _predefined_costs(learner: Learner, directions, outcome) -> np.ndarray:
+    start = learner.start_pivot()
+    goals = np.array([cost.virtual_goal(start, learner.start_heading(), d, learner.settings["primitives"]["virtual_goal"])
+                      for d in directions])
+    return cost.progress(start, outcome.pivot[:, -1] / learner.size, goals, outcome.feasible)
+
+
+def learn_predefined(learner: Learner, failure: Failure, seed: np.random.SeedSequence, start=None) -> dict:
+    """The predefined primitives (cost D - d), one swarm each, all swarms in one batch.
+
+    `start` (one x^p per primitive) puts one particle of each swarm at a known solution:
+    the adaptation (strategy a) starts from the healthy robot's primitives.
+    """
+    names = learner.settings["primitives"]["predefined"]
+    pso = learner.settings["pso"]
+    lo, hi = learner.bounds()
+    rngs = [np.random.default_rng(s) for s in seed.spawn(len(names))]
+    swarms = [PSO(lo, hi, pso, rng, None if start is None else start[k]) for k, rng in enumerate(rngs)]
+    n = pso["particles"]
+    directions = np.repeat(names, n)
+    t0 = time.perf_counter()
+    for iteration in range(pso["iterations"]):
+        x = np.concatenate([s.ask() for s in swarms])
+        fitness = _predefined_costs(learner, directions, learner.simulate(x, failure))
+        for k, swarm in enumerate(swarms):
+            swarm.tell(-fitness[k * n:(k + 1) * n])
+        log.info("iteration %d/%d best D-d: %s", iteration + 1, pso["iterations"],
+                 " ".join(f"{name}={-s.best_cost:.3f}" for name, s in zip(names, swarms)))
+    best = np.array([s.best for s in swarms])
+    outcome = learner.simulate(best, failure)
+    primitives = learner.describe(names, best, outcome, _predefined_costs(learner, names, outcome))
+    return {
+        "kind": "predefined",
+        "failure": failure.name,
+        "primitives": primitives,
+        "history": [[-c for c in s.history] for s in swarms],
+        "simulations": sum(s.evaluations for s in swarms) + len(names),
+        "wall_time": time.perf_counter() - t0,
+    }
+
+
+def learn_taskbased(learner: Learner, failure: Failure, seed: np.random.SeedSequence) -> dict:
+    """K primitives learned together as one vector (x^1..x^K); cost = hull area of their end points."""
+    K = learner.settings["primitives"]["taskbased"]
+    pso = learner.settings["pso"]
+    lo, hi = learner.bounds()
+    dim = lo.size
+    swarm = PSO(np.tile(lo, K), np.tile(hi, K), pso, np.random.default_rng(seed))
+
+    def hull_costs(outcome, batch):
+        ends = (outcome.pivot[:, -1, :2] / learner.size).reshape(batch, K, 2)
+        return cost.taskbased(ends, outcome.feasible.reshape(batch, K))
+
+    t0 = time.perf_counter()
+    for iteration in range(pso["iterations"]):
+        x = swarm.ask()
+        swarm.tell(-hull_costs(learner.simulate(x.reshape(-1, dim), failure), len(x)))
+        log.info("iteration %d/%d best hull area: %.3f", iteration + 1, pso["iterations"], -swarm.best_cost)
+    best = swarm.best.reshape(K, dim)
+    outcome = learner.simulate(best, failure)
+    area = float(hull_costs(outcome, 1)[0])
+    names = [f"task{k + 1}" for k in range(K)]
+    primitives = learner.describe(names, best, outcome, np.full(K, area))
+    return {
+        "kind": "taskbased",
+        "failure": failure.name,
+        "hull_area": area,
+        "primitives": primitives,
+        "history": [[-c for c in swarm.history]],
+        "simulations": swarm.evaluations * K + K,
+        "wall_time": time.perf_counter() - t0,
+    }
+
+
+def parameters(primitives_json: dict) -> np.ndarray:
+    """The x^p of each primitive in a primitives JSON, as rows (K, 4m)."""
+    return np.array([np.ravel(p["params"]) for p in primitives_json["primitives"]])

@@ -1,0 +1,146 @@
+"""RRT-MP, the paper's Algorithm 1: a random tree of full physics states grown by primitives.
+
+Each iteration draws q_rand in the scene's bounds (or, with probability goal_bias, the
+goal), takes the tree node q_near whose pivot is closest to it, applies every primitive
+from q_near for tau in one batch (each replaced, with probability p_r, by random CPG
+settings that the edge then keeps), drops infeasible results and adds the one closest to
+q_rand. It stops when the pivot is within d_goal of the goal, or fails after K_max
+iterations. The metric rho is the planar distance of the pivot, in module sizes: the goal
+is a place on the floor, and the robot's height and joint angles do not matter for it.
+
+Applying a primitive to a node is deterministic, so the result is cached and a node
+expanded again with the same primitive is not simulated again.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import cpg
+from .failure import Failure
+from .primitive import Learner
+
+
+@dataclass
+class Tree:
+    """Nodes are full physics states; edges keep the CPG settings that produced them."""
+
+    states: list = field(default_factory=list)
+    pivots: list = field(default_factory=list)  # planar pivot position, module sizes
+    parent: list = field(default_factory=list)
+    primitive: list = field(default_factory=list)  # index into the primitives, -1 for a random one
+    params: list = field(default_factory=list)  # x^p of the edge into the node
+
+    def add(self, state, pivot, parent, primitive, params) -> int:
+        self.states.append(state)
+        self.pivots.append(np.asarray(pivot, dtype=float))
+        self.parent.append(parent)
+        self.primitive.append(primitive)
+        self.params.append(params)
+        return len(self.states) - 1
+
+    def nearest(self, point) -> int:
+        return int(np.argmin(np.linalg.norm(np.array(self.pivots) - point, axis=1)))
+
+    def path(self, node: int) -> list[int]:
+        nodes = []
+        while node >= 0:
+            nodes.append(node)
+            node = self.parent[node]
+        return nodes[::-1]
+
+    def to_json(self) -> dict:
+        return {"pivot": np.array(self.pivots).round(4).tolist(), "parent": self.parent, "primitive": self.primitive}
+
+
+@dataclass
+class Result:
+    success: bool
+    iterations: int
+    tree: Tree
+    goal_node: int  # the node closest to the goal (the reached one on success)
+    distance: float  # rho of that node to the goal, module sizes
+    simulations: int
+    cache_hits: int
+    wall_time: float
+
+    @property
+    def plan_nodes(self) -> list[int]:
+        return self.tree.path(self.goal_node)
+
+    def plan(self, names, tau: float) -> list[dict]:
+        """The primitives along the tree path, with their parameters: what a robot replays."""
+        steps = []
+        for node in self.plan_nodes[1:]:
+            k = self.tree.primitive[node]
+            steps.append({"primitive": names[k] if k >= 0 else "random", "tau": tau,
+                          "params": np.asarray(self.tree.params[node]).reshape(-1, 4).tolist(),
+                          "pivot": self.tree.pivots[node].round(4).tolist()})
+        return steps
+
+
+def plan(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.random.Generator,
+         settings: dict | None = None, start: np.ndarray | None = None) -> Result:
+    """One RRT-MP run from `start` (default: the scene's start) to the scene's goal."""
+    settings = settings or learner.settings
+    rrt, scene = settings["rrt"], settings["scene"]
+    size = learner.size
+    goal = np.array([scene["goal"]["x"], scene["goal"]["y"]])
+    low = np.array([scene["bounds"]["x"][0], scene["bounds"]["y"][0]])
+    high = np.array([scene["bounds"]["x"][1], scene["bounds"]["y"][1]])
+    lo, hi = learner.bounds()
+    start = learner.start if start is None else start
+    cache: dict[tuple[int, int], tuple] = {}
+    tree = Tree()
+    tree.add(start, start[1:3] / size, -1, -1, None)
+    simulations = hits = 0
+    t0 = time.perf_counter()
+
+    def finish(success, iterations):
+        node = tree.nearest(goal)
+        return Result(success, iterations, tree, node, float(np.linalg.norm(tree.pivots[node] - goal)),
+                      simulations, hits, time.perf_counter() - t0)
+
+    if np.linalg.norm(tree.pivots[0] - goal) < rrt["d_goal"]:
+        return finish(True, 0)
+    for iteration in range(1, rrt["k_max"] + 1):
+        q_rand = goal if rng.random() < rrt["goal_bias"] else rng.uniform(low, high)
+        near = tree.nearest(q_rand)
+        # one draw per primitive whatever the cache holds, so plans do not depend on the cache
+        random_edge = rng.random(len(primitives)) < rrt["p_random"]
+        random_x = cpg.random(rng, len(primitives), lo, hi)
+        edges = [(-1, random_x[k]) if random_edge[k] else (k, primitives[k]) for k in range(len(primitives))]
+        todo = [j for j, (k, _) in enumerate(edges) if k < 0 or not rrt["cache"] or (near, k) not in cache]
+        results: dict[int, tuple] = {}
+        if todo:
+            outcome = learner.simulate(np.array([edges[j][1] for j in todo]), failure, tree.states[near])
+            simulations += len(todo)
+            for row, j in enumerate(todo):
+                results[j] = (outcome.end_state[row], outcome.pivot[row, -1, :2] / size, bool(outcome.feasible[row]))
+                if edges[j][0] >= 0 and rrt["cache"]:
+                    cache[(near, edges[j][0])] = results[j]
+        for j, (k, _) in enumerate(edges):
+            if j not in results:
+                results[j] = cache[(near, k)]
+                hits += 1
+        feasible = [j for j in range(len(edges)) if results[j][2]]
+        if not feasible:
+            continue
+        best = min(feasible, key=lambda j: np.linalg.norm(results[j][1] - q_rand))
+        state, pivot, _ = results[best]
+        node = tree.add(state, pivot, near, edges[best][0], edges[best][1])
+        if np.linalg.norm(pivot - goal) < rrt["d_goal"]:
+            return finish(True, iteration)
+    return finish(False, rrt["k_max"])
+
+
+def replay(learner: Learner, steps: list[dict], failure: Failure, start: np.ndarray | None = None) -> np.ndarray:
+    """Run a saved plan from the start, primitive after primitive; returns the final pivot (x, y)."""
+    state = learner.start if start is None else start
+    for step in steps:
+        outcome = learner.simulate(np.ravel(step["params"])[None], failure, state)
+        state = outcome.end_state[0]
+    return state[1:3] / learner.size

@@ -1,0 +1,74 @@
+import numpy as np
+import pytest
+
+from modexp import cost
+from modexp.pso import minimise
+
+PSO = {"particles": 20, "iterations": 100, "inertia": 0.7298, "phi1": 1.49618, "phi2": 1.49618, "vmax": 0.2}
+
+
+def test_unit_square_has_hull_area_one():
+    assert cost.hull_area([[0, 0], [1, 0], [1, 1], [0, 1], [0.5, 0.5]]) == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("points", [[[0, 0], [1, 1]], [[0, 0], [1, 1], [2, 2]], [[1, 1]] * 4, []])
+def test_degenerate_hulls_have_area_zero(points):
+    assert cost.hull_area(points) == 0.0
+
+
+def test_taskbased_cost_is_worst_when_a_primitive_is_infeasible():
+    square = np.array([[[0, 0], [2, 0], [2, 2], [0, 2]]] * 2, dtype=float)
+    ok = np.array([[True] * 4, [True, True, False, True]])
+    assert cost.taskbased(square, ok).tolist() == [4.0, cost.WORST]
+
+
+def test_progress_is_distance_gained_towards_the_virtual_goal():
+    start = np.zeros(3)
+    goal = cost.virtual_goal(start, np.pi / 2, "left", 100.0)  # heading +y, left is -x
+    assert np.allclose(goal, [-100, 0, 0])
+    end = np.array([[-2.0, 0, 0], [2.0, 0, 0], [0, 0, 0]])
+    f = cost.progress(start, end, np.repeat(goal[None], 3, axis=0), np.array([True, True, True]))
+    assert np.allclose(f, [2.0, -2.0, 0.0])
+
+
+def sphere(x):
+    return ((x - 0.7) ** 2).sum(axis=1)
+
+
+def rosenbrock(x):
+    return ((1 - x[:, :-1]) ** 2 + 100 * (x[:, 1:] - x[:, :-1] ** 2) ** 2).sum(axis=1)
+
+
+def rastrigin(x):
+    return 10 * x.shape[1] + (x ** 2 - 10 * np.cos(2 * np.pi * x)).sum(axis=1)
+
+
+@pytest.mark.parametrize("f,dim,optimum,tol", [
+    (sphere, 10, np.full(10, 0.7), 1e-3),
+    (rosenbrock, 2, np.ones(2), 0.05),
+    (rastrigin, 2, np.zeros(2), 0.05),
+])
+def test_pso_finds_known_optima(f, dim, optimum, tol):
+    lo, hi = np.full(dim, -5.12), np.full(dim, 5.12)
+    settings = dict(PSO, iterations=300 if f is not sphere else 200)
+    swarm = minimise(f, lo, hi, settings, np.random.default_rng(7))
+    assert np.abs(swarm.best - optimum).max() < tol
+    assert swarm.best_cost == pytest.approx(f(optimum[None])[0], abs=1e-2)
+    assert all(a >= b for a, b in zip(swarm.history, swarm.history[1:]))  # the best never gets worse
+
+
+def test_pso_stays_in_bounds_and_is_seeded():
+    lo, hi = np.zeros(3), np.ones(3)
+    f = lambda x: -x.sum(axis=1)  # optimum on the upper wall  # noqa: E731
+    a = minimise(f, lo, hi, PSO, np.random.default_rng(1))
+    b = minimise(f, lo, hi, PSO, np.random.default_rng(1))
+    assert np.array_equal(a.best, b.best)
+    assert (a.x >= lo).all() and (a.x <= hi).all()
+    assert np.allclose(a.best, hi, atol=1e-6)
+
+
+def test_infeasible_particles_never_become_best():
+    lo, hi = np.full(2, -1.0), np.full(2, 1.0)
+    f = lambda x: np.where(x[:, 0] > 0, np.inf, (x ** 2).sum(axis=1))  # noqa: E731
+    swarm = minimise(f, lo, hi, PSO, np.random.default_rng(2))
+    assert swarm.best[0] <= 0 and np.isfinite(swarm.best_cost)

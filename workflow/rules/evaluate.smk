@@ -1,0 +1,55 @@
+# Stage 3: RRT-MP failure-recovery evaluation, rrt.runs runs per robot, strategy and failure set.
+RUN_SETTINGS = ("seed", "module", "cpg", "primitives", "rrt", "scene")
+
+
+def strategy_primitives(wildcards):
+    """r: the healthy predefined primitives; a: adapted to the failure; m: task-based for it."""
+    if wildcards.strategy == "r":
+        return f"results/primitives/{wildcards.robot}/predefined.json"
+    kind = {"a": "adapted", "m": "taskbased"}[wildcards.strategy]
+    return f"results/primitives/{wildcards.robot}/{kind}/{wildcards.broken}.json"
+
+
+rule evaluate:
+    input:
+        model="results/models/{robot}.xml",
+        primitives=strategy_primitives,
+    output:
+        trials="results/trials/{robot}/{strategy}/{broken}.csv",
+        details="results/trials/{robot}/{strategy}/{broken}.json",
+    wildcard_constraints:
+        strategy="r|a|m",
+    params:
+        settings=lambda wildcards: settings(*RUN_SETTINGS),
+    threads: config["threads"]
+    log:
+        "results/logs/evaluate/{robot}/{strategy}/{broken}.log",
+    benchmark:
+        "results/benchmarks/evaluate/{robot}/{strategy}/{broken}.tsv"
+    shell:
+        "{PY} -m modexp evaluate --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
+        " --strategy {wildcards.strategy} --primitives {input.primitives} --settings {params.settings:q}"
+        " --threads {threads} --out {output.trials} --details {output.details} 2> {log}"
+
+
+rule execute:
+    input:
+        model="results/models/{robot}.xml",
+        primitives=strategy_primitives,
+    output:
+        "results/primitives/{robot}/executed/{strategy}/{broken}.json",
+    wildcard_constraints:
+        strategy="r|a|m",
+    params:
+        settings=lambda wildcards: settings(*RUN_SETTINGS),
+    log:
+        "results/logs/execute/{robot}/{strategy}/{broken}.log",
+    shell:
+        "{PY} -m modexp execute --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
+        " --strategy {wildcards.strategy} --primitives {input.primitives} --settings {params.settings:q}"
+        " --out {output} 2> {log}"
+
+
+rule trials:
+    input:
+        per_set("results/trials/{robot}/{strategy}/{broken}.csv"),
