@@ -1,6 +1,6 @@
 # modexp: the study "Automatic learning of motion primitives for modular robots" as a workflow.
 # Each stage is one file in workflow/rules; every rule is thin and calls the modexp package.
-# Targets: all (default), models, learn, trials; see the README for partial runs.
+# Targets: all (default), models, learn, trials, tables, figures; see the README for partial runs.
 from snakemake.utils import min_version
 
 min_version("9.0")
@@ -13,6 +13,10 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/model.smk"
 include: "workflow/rules/learn.smk"
 include: "workflow/rules/evaluate.smk"
+include: "workflow/rules/figures.smk"
+
+
+report: "workflow/report/workflow.rst"
 
 
 rule all:
@@ -21,3 +25,5 @@ rule all:
         rules.models.input,
         rules.learn.input,
         rules.trials.input,
+        rules.tables.output,
+        rules.figures.input,

@@ -53,17 +53,17 @@ failures:
 
 scene:
   start: {x: 0.0, y: 0.0, yaw: 0.0}   # module sizes, degrees
-  goal: {x: 20.0, y: 0.0}       # module sizes; far away, behind the wall (paper Fig. 8)
+  goal: {x: 16.0, y: 0.0}       # module sizes (1.6 m, the paper's HW task was ~2 m); behind the wall (Fig. 8)
   obstacles:                    # boxes in module sizes: a wall across the direct line to the goal
-    - {x: 10.0, y: 0.0, length: 1.0, width: 12.0, height: 2.0}   # far enough that learning never reaches it
-  bounds: {x: [-4.0, 24.0], y: [-14.0, 14.0]}   # where q_rand is drawn; leaves room around the wall
+    - {x: 10.0, y: 0.0, length: 1.0, width: 6.0, height: 2.0}   # far enough that learning never reaches it
+  bounds: {x: [-4.0, 20.0], y: [-10.0, 10.0]}   # where q_rand is drawn; room around the wall, little beyond
 
 rrt:
   k_max: 150                    # paper
   d_goal: 1.0                   # paper: 1 module size
   runs: 20                      # paper
-  p_random: 0.05                # p_r; rare random CPG settings add variety without drowning the primitives
-  goal_bias: 0.05               # share of q_rand placed on the goal; the usual RRT bias
+  p_random: 0.3                 # p_r; random CPG settings give the short, varied steps that hit the 1-size goal
+  goal_bias: 0.2                # share of q_rand on the goal; calibrated (0.05-0.3 tried): more traps at the wall, less misses the goal
   cache: true                   # re-expanding a node with the same primitive is not simulated again
   examples: {quadropod: [2-6]}  # trees saved for Fig. 8 (Quadropod, two broken modules)
 

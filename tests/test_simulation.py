@@ -14,7 +14,7 @@ def random_x(learner, n, seed=0):
 
 def test_stuck_joint_holds_its_angle_while_the_others_move(quadropod):
     x = random_x(quadropod, 6)
-    x[:, 0::4] = 1.0  # large amplitudes everywhere
+    x[:, 0::4], x[:, 2::4] = 1.0, 4.0  # large, fast swings everywhere
     failure = Failure.at_start([2, 5])
     out = quadropod.simulate(x, failure)
     stuck = out.joints[:, :, [2, 5]]

@@ -100,6 +100,46 @@ def cmd_execute(args) -> None:
     write_json(args.out, {"robot": args.robot, "strategy": args.strategy, "broken": failure.name, "primitives": executed})
 
 
+def cmd_tables(args) -> None:
+    import pandas as pd
+
+    from . import sratio
+    from .io import atomic_path, read_json
+
+    trials = pd.concat([pd.read_csv(path, dtype={"broken": str}) for path in args.trials], ignore_index=True)
+    table = sratio.sratio(trials)
+    speed = sratio.speeds([read_json(path) for path in args.details])
+    tables = {"sratio": table, "summary": sratio.summary(table, speed), "fig10": sratio.curve(table), "speed": speed,
+              "trials": trials}
+    for name, frame in tables.items():
+        with atomic_path(f"{args.out_dir}/{name}.csv") as tmp:
+            frame.to_csv(tmp, index=False, float_format="%.6g")
+
+
+def cmd_figure(args) -> None:
+    import pandas as pd
+
+    from . import figures
+    from .io import read_json
+
+    if args.name == "fig07":
+        figures.fig07_gallery({path: load_robot(path) for path in args.robots}, args.out)
+    elif args.name == "fig08":
+        trees = {read_json(p)["strategy"]: read_json(p)["tree"] for p in args.details}
+        figures.fig08_trees(trees, args.robot, args.broken, _settings(args.settings)["scene"], args.out)
+    elif args.name == "fig09":
+        figures.fig09_speed(pd.read_csv(args.table, dtype={"broken": str}), args.out)
+    elif args.name == "fig10":
+        figures.fig10_curves(pd.read_csv(args.table), args.out)
+    elif args.name == "fig11":
+        files = iter(args.primitives)  # per row: healthy predefined, r executed, adapted, task-based
+        rows = []
+        for robot_path, broken in zip(args.robots, args.sets):
+            panels = {key: read_json(next(files))["primitives"] for key in ("healthy", "r", "a", "m")}
+            rows.append(dict(panels, robot=load_robot(robot_path), broken=broken))
+        figures.fig11_primitives(rows, args.out)
+
+
 def _run_args(p, what: str) -> None:
     p.add_argument("--model", required=True, help="MJCF from the model stage")
     p.add_argument("--robot", required=True, help="robot name (part of the seed)")
@@ -136,6 +176,24 @@ def parser() -> argparse.ArgumentParser:
         if name == "evaluate":
             p.add_argument("--details", required=True, help="output JSON: plans, run 0's tree, executed primitives")
         p.set_defaults(func=func)
+    p = sub.add_parser("tables", help="s-ratio, summary, Fig. 10 and speed tables from the trials")
+    p.add_argument("--trials", nargs="+", required=True, help="trial CSVs of the evaluate stage")
+    p.add_argument("--details", nargs="+", required=True, help="their JSON details (executed primitives)")
+    p.add_argument("--out-dir", required=True)
+    p.set_defaults(func=cmd_tables)
+    p = sub.add_parser("figure", help="one of the paper's figures")
+    p.add_argument("name", choices=["fig07", "fig08", "fig09", "fig10", "fig11"])
+    p.add_argument("--out", required=True, help="output PNG (a PDF is written beside it)")
+    p.add_argument("--robots", nargs="*", default=[], help="robot files (fig07, fig11)")
+    p.add_argument("--sets", nargs="*", default=[], help="failure set per robot (fig11)")
+    p.add_argument("--primitives", nargs="*", default=[],
+                   help="fig11: per robot, the predefined, executed r, adapted and task-based JSONs")
+    p.add_argument("--details", nargs="*", default=[], help="fig08: the trials JSONs of r, a and m")
+    p.add_argument("--robot", help="fig08: robot name")
+    p.add_argument("--broken", help="fig08: failure set")
+    p.add_argument("--settings", default="{}", help="fig08: JSON with the scene section")
+    p.add_argument("--table", help="fig09: speed.csv; fig10: fig10.csv")
+    p.set_defaults(func=cmd_figure)
     return top
 
 

@@ -9,7 +9,8 @@ iterations. The metric rho is the planar distance of the pivot, in module sizes:
 is a place on the floor, and the robot's height and joint angles do not matter for it.
 
 Applying a primitive to a node is deterministic, so the result is cached and a node
-expanded again with the same primitive is not simulated again.
+expanded again with the same primitive is not simulated again; nor is the same edge added
+to the tree twice (the iteration still counts towards K_max).
 """
 
 from __future__ import annotations
@@ -94,6 +95,7 @@ def plan(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
     lo, hi = learner.bounds()
     start = learner.start if start is None else start
     cache: dict[tuple[int, int], tuple] = {}
+    expanded: set[tuple[int, int]] = set()  # (node, primitive) edges already in the tree
     tree = Tree()
     tree.add(start, start[1:3] / size, -1, -1, None)
     simulations = hits = 0
@@ -130,8 +132,11 @@ def plan(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
         if not feasible:
             continue
         best = min(feasible, key=lambda j: np.linalg.norm(results[j][1] - q_rand))
+        if edges[best][0] >= 0 and (near, edges[best][0]) in expanded:
+            continue  # the tree already holds this configuration; a copy would add nothing
         state, pivot, _ = results[best]
         node = tree.add(state, pivot, near, edges[best][0], edges[best][1])
+        expanded.add((near, edges[best][0]))
         if np.linalg.norm(pivot - goal) < rrt["d_goal"]:
             return finish(True, iteration)
     return finish(False, rrt["k_max"])

@@ -150,8 +150,8 @@ properties:
       k_max: {type: integer, minimum: 1, default: 150}
       d_goal: {type: number, exclusiveMinimum: 0, default: 1.0}
       runs: {type: integer, minimum: 1, default: 20}
-      p_random: {type: number, minimum: 0, maximum: 1, default: 0.05}
-      goal_bias: {type: number, minimum: 0, maximum: 1, default: 0.05}
+      p_random: {type: number, minimum: 0, maximum: 1, default: 0.3}
+      goal_bias: {type: number, minimum: 0, maximum: 1, default: 0.2}
       cache: {type: boolean, default: true}
       examples:
         type: object

@@ -1,0 +1,159 @@
+"""The paper's figures, one function each, drawn with matplotlib as PNG and PDF."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.patches import Circle, Rectangle  # noqa: E402
+
+from . import failure, schematic  # noqa: E402
+from .evaluation import STRATEGIES  # noqa: E402
+
+COLOURS = {"r": "#1f77b4", "a": "#2ca02c", "m": "#d62728"}
+LABELS = {"r": "RRT-MP$_r$", "a": "RRT-MP$_a$", "m": "RRT-MP$_m$"}
+PRIMITIVE_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2"]
+
+
+def save(fig, png: str | Path) -> None:
+    """Write the figure as `png` and as a PDF beside it."""
+    png = Path(png)
+    png.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(png, dpi=130)
+    fig.savefig(png.with_suffix(".pdf"))
+    plt.close(fig)
+
+
+def fig07_gallery(robots: dict, png) -> None:
+    """The robots, as top-view schematics with their module indices."""
+    fig, axes = plt.subplots(1, len(robots), figsize=(3.0 * len(robots), 3.2), squeeze=False)
+    for ax, robot in zip(axes[0], robots.values()):
+        schematic.draw(robot, ax)
+    fig.suptitle("Robots (top view; thick edge: pivot; | - o: hinge axis along y, x, z)", fontsize=9)
+    fig.tight_layout()
+    save(fig, png)
+
+
+def _scene(ax, scene: dict) -> None:
+    for ob in scene["obstacles"]:
+        ax.add_patch(Rectangle((ob["x"] - ob["length"] / 2, ob["y"] - ob["width"] / 2), ob["length"], ob["width"],
+                               color="#7f5f5f"))
+    ax.plot(scene["start"]["x"], scene["start"]["y"], "bs", ms=7, label="start")
+    ax.add_patch(Circle((scene["goal"]["x"], scene["goal"]["y"]), 1.0, color="#2ca02c", alpha=0.5))
+    ax.plot(scene["goal"]["x"], scene["goal"]["y"], "g*", ms=10, label="goal")
+    ax.set_xlim(*scene["bounds"]["x"])
+    ax.set_ylim(*scene["bounds"]["y"])
+    ax.set_aspect("equal")
+
+
+def fig08_trees(trees: dict, robot: str, broken: str, scene: dict, png) -> None:
+    """RRT-MP trees of the three strategies on one failure set, with the scene and the plan."""
+    fig, axes = plt.subplots(1, len(trees), figsize=(4.2 * len(trees), 4.4), squeeze=False)
+    for ax, (strategy, tree) in zip(axes[0], trees.items()):
+        _scene(ax, scene)
+        pivots = np.array(tree["pivot"])
+        for node, parent in enumerate(tree["parent"]):
+            if parent >= 0:
+                ax.plot(*pivots[[parent, node]].T, color="0.55", lw=0.7)
+        ax.plot(*pivots.T, ".", color="0.35", ms=2)
+        path = pivots[tree["plan"]]
+        ax.plot(*path.T, "-", color=COLOURS[strategy], lw=2.2, label="plan" if tree["success"] else "closest branch")
+        ax.set_title(f"{LABELS[strategy]}: {len(pivots)} nodes, {'goal reached' if tree['success'] else 'no plan'}",
+                     fontsize=9)
+        ax.legend(loc="lower left", fontsize=7)
+        ax.set_xlabel("x [module sizes]")
+    axes[0][0].set_ylabel("y [module sizes]")
+    fig.suptitle(f"{robot}, broken modules {broken}: RRT-MP trees (run 0)", fontsize=10)
+    fig.tight_layout()
+    save(fig, png)
+
+
+def fig09_speed(speed, png) -> None:
+    """Boxplots of primitive speed per strategy and number of broken modules, a panel per robot."""
+    robots = sorted(speed["robot"].unique())
+    fig, axes = plt.subplots(1, len(robots), figsize=(5.2 * len(robots), 3.8), squeeze=False)
+    for ax, robot in zip(axes[0], robots):
+        sub = speed[speed.robot == robot]
+        levels = sorted(sub["level"].unique())
+        width = 0.8 / len(STRATEGIES)
+        for k, strategy in enumerate(STRATEGIES):
+            data = [sub[(sub.level == lv) & (sub.strategy == strategy)]["speed"].to_numpy() for lv in levels]
+            pos = np.arange(len(levels)) + (k - 1) * width
+            box = ax.boxplot(data, positions=pos, widths=width * 0.9, patch_artist=True, showfliers=True,
+                             flierprops={"markersize": 2})
+            for patch in box["boxes"]:
+                patch.set_facecolor(COLOURS[strategy])
+                patch.set_alpha(0.6)
+            ax.plot([], [], "s", color=COLOURS[strategy], label=LABELS[strategy])
+        ax.set_xticks(range(len(levels)), [str(lv) for lv in levels])
+        ax.set_xlabel("broken modules")
+        ax.set_ylabel("speed [module sizes per primitive]")
+        ax.set_title(robot, fontsize=10)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    save(fig, png)
+
+
+def fig10_curves(curves, png) -> None:
+    """% of the B_i failure sets whose s-ratio is at least a threshold, against the threshold."""
+    robots = sorted(curves["robot"].unique())
+    levels = sorted(curves["level"].unique())
+    fig, axes = plt.subplots(len(robots), len(levels), figsize=(2.8 * len(levels), 2.6 * len(robots)),
+                             squeeze=False, sharex=True, sharey=True)
+    for row, robot in zip(axes, robots):
+        for ax, level in zip(row, levels):
+            sub = curves[(curves.robot == robot) & (curves.level == level)]
+            for strategy in STRATEGIES:
+                line = sub[sub.strategy == strategy]
+                if len(line):
+                    ax.plot(line.threshold, line.percent, "-o", ms=2.5, color=COLOURS[strategy], label=LABELS[strategy])
+            sets = int(sub["sets"].max()) if len(sub) else 0
+            ax.set_title(f"{robot}, {level} broken (B = {sets})", fontsize=8)
+            ax.set_ylim(-3, 103)
+            ax.grid(alpha=0.3)
+        row[0].set_ylabel("% of failure sets")
+    for ax in axes[-1]:
+        ax.set_xlabel("s-ratio threshold [%]")
+    axes[0][0].legend(fontsize=7, loc="lower left")
+    fig.tight_layout()
+    save(fig, png)
+
+
+def _trajectories(ax, primitives, start) -> None:
+    for k, p in enumerate(primitives):
+        traj = np.array(p["trajectory"]) - start
+        style = "-" if p["feasible"] else ":"
+        ax.plot(traj[:, 0], traj[:, 1], style, color=PRIMITIVE_COLOURS[k % len(PRIMITIVE_COLOURS)], lw=1.5,
+                label=p["name"])
+        ax.plot(*traj[-1], "o", color=PRIMITIVE_COLOURS[k % len(PRIMITIVE_COLOURS)], ms=3)
+    ax.plot(0, 0, "k+", ms=8)
+    ax.set_aspect("equal")
+    ax.grid(alpha=0.3)
+
+
+def fig11_primitives(rows: list[dict], png) -> None:
+    """Rows of robots under a failure: the broken modules, the predefined primitives on the
+    healthy robot, then the primitives of r, a and m on the broken robot (pivot paths)."""
+    columns = ["broken modules", "predefined, healthy", LABELS["r"], LABELS["a"], LABELS["m"]]
+    fig, axes = plt.subplots(len(rows), 5, figsize=(15, 3.0 * len(rows)), squeeze=False)
+    for ax_row, row in zip(axes, rows):
+        joints = failure.parse(row["broken"], row["robot"].m).joints
+        schematic.draw(row["robot"], ax_row[0], broken=joints, title=f"{row['robot'].name}, broken {row['broken']}")
+        start = np.array(row["healthy"][0]["trajectory"][0])
+        panels = [row["healthy"], row["r"], row["a"], row["m"]]
+        lim = max(np.abs(np.array(p["trajectory"]) - start).max() for ps in panels for p in ps) + 0.5
+        for ax, primitives in zip(ax_row[1:], panels):
+            _trajectories(ax, primitives, start)
+            ax.set_xlim(-lim, lim)
+            ax.set_ylim(-lim, lim)
+        ax_row[1].legend(fontsize=6, loc="upper left")
+        ax_row[4].legend(fontsize=6, loc="upper left")
+    for ax, title in zip(axes[0], columns):
+        ax.set_title(title if ax is not axes[0][0] else ax.get_title(), fontsize=9)
+    fig.supxlabel("pivot displacement over tau, x [module sizes]  (dotted: infeasible)", fontsize=9)
+    fig.tight_layout()
+    save(fig, png)

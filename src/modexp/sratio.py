@@ -1,0 +1,60 @@
+"""s-ratio tables (paper Sec. V-A): the share of RRT-MP runs that reached the goal, and the
+summaries behind Figs 9 and 10."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from . import failure
+from .evaluation import STRATEGIES
+
+THRESHOLDS = np.arange(0, 101, 5)
+
+
+def sratio(trials: pd.DataFrame) -> pd.DataFrame:
+    """One row per robot, strategy and failure set: s-ratio (% of runs that reached the goal)."""
+    keys = ["robot", "strategy", "level", "broken"]
+    out = trials.groupby(keys, sort=True).agg(runs=("success", "size"), successes=("success", "sum"),
+                                               mean_iterations=("iterations", "mean"),
+                                               mean_wall_time=("wall_time", "mean")).reset_index()
+    out["sratio"] = 100.0 * out["successes"] / out["runs"]
+    return out
+
+
+def curve(table: pd.DataFrame, thresholds=THRESHOLDS) -> pd.DataFrame:
+    """Fig. 10: per robot, level and strategy, the % of the B_i failure sets whose s-ratio is at
+    least each threshold."""
+    rows = []
+    for (robot, level, strategy), group in table.groupby(["robot", "level", "strategy"], sort=True):
+        values = group["sratio"].to_numpy()
+        for threshold in thresholds:
+            rows.append({"robot": robot, "level": level, "strategy": strategy, "threshold": threshold,
+                         "sets": len(values), "percent": 100.0 * float(np.mean(values >= threshold))})
+    return pd.DataFrame(rows)
+
+
+def summary(table: pd.DataFrame, speed: pd.DataFrame) -> pd.DataFrame:
+    """Per robot, level and strategy: sets, share with s-ratio = 100 % and >= 50 %, mean s-ratio,
+    median primitive speed."""
+    grouped = table.groupby(["robot", "level", "strategy"], sort=True)
+    out = grouped.agg(sets=("sratio", "size"), mean_sratio=("sratio", "mean")).reset_index()
+    out["share_100"] = grouped["sratio"].apply(lambda s: 100.0 * (s >= 100).mean()).to_numpy()
+    out["share_50"] = grouped["sratio"].apply(lambda s: 100.0 * (s >= 50).mean()).to_numpy()
+    median = speed.groupby(["robot", "level", "strategy"])["speed"].median().rename("median_speed")
+    out = out.join(median, on=["robot", "level", "strategy"])
+    order = {s: k for k, s in enumerate(STRATEGIES)}
+    out = out.sort_values(["robot", "level", "strategy"], key=lambda c: c.map(order) if c.name == "strategy" else c)
+    return out[["robot", "level", "strategy", "sets", "share_100", "share_50", "mean_sratio", "median_speed"]]
+
+
+def speeds(details: list[dict]) -> pd.DataFrame:
+    """Fig. 9's data: each primitive's speed (module sizes per primitive) as executed in each
+    evaluation job (an infeasible primitive moves the robot nowhere useful: speed 0)."""
+    rows = []
+    for d in details:
+        for p in d["primitives"]:
+            rows.append({"robot": d["robot"], "strategy": d["strategy"], "broken": d["broken"],
+                         "level": failure.level(d["broken"]),
+                         "primitive": p["name"], "speed": p["displacement"] if p["feasible"] else 0.0})
+    return pd.DataFrame(rows, columns=["robot", "strategy", "broken", "level", "primitive", "speed"])

@@ -1,0 +1,96 @@
+import copy
+
+import numpy as np
+import pytest
+
+from modexp.failure import Failure
+from modexp.rrt_mp import plan, replay
+
+
+def primitives(learner, seed=4):
+    lo, hi = learner.bounds()
+    x = np.random.default_rng(seed).uniform(lo, hi, size=(4, lo.size))
+    x[:, 0::4] = 0.8  # clear motions
+    return x
+
+
+def settings_with(learner, **rrt):
+    s = copy.deepcopy(learner.settings)
+    s["rrt"].update(rrt)
+    return s
+
+
+@pytest.fixture()
+def near_goal(quadropod):
+    """A goal a few module sizes away, so short runs reach it."""
+    s = settings_with(quadropod, k_max=100, p_random=0.3, goal_bias=0.3)
+    s["scene"]["goal"] = {"x": -2.0, "y": 1.5}
+    return s
+
+
+def test_replayed_plan_reproduces_its_end_pose(quadropod, near_goal):
+    failure = Failure.at_start([3])
+    result = plan(quadropod, primitives(quadropod), failure, np.random.default_rng(0), near_goal)
+    assert result.success and len(result.plan_nodes) > 2
+    steps = result.plan(["a", "b", "c", "d"], near_goal["cpg"]["tau"])
+    end = replay(quadropod, steps, failure)
+    assert np.allclose(end, result.tree.pivots[result.goal_node], atol=1e-9)
+    assert np.allclose(end, steps[-1]["pivot"], atol=1e-4)
+
+
+def test_cache_on_and_off_give_identical_plans(quadropod, near_goal):
+    runs = {}
+    for cache in (True, False):
+        s = copy.deepcopy(near_goal)
+        s["rrt"]["cache"] = cache
+        runs[cache] = plan(quadropod, primitives(quadropod), Failure(), np.random.default_rng(5), s)
+    on, off = runs[True], runs[False]
+    assert on.plan_nodes == off.plan_nodes and on.iterations == off.iterations
+    assert np.array_equal(np.array(on.tree.pivots), np.array(off.tree.pivots))
+    assert on.cache_hits > 0 and off.cache_hits == 0
+    assert on.simulations + on.cache_hits == off.simulations
+
+
+def test_start_inside_the_goal_region_gives_a_one_node_plan(quadropod):
+    s = copy.deepcopy(quadropod.settings)
+    start = quadropod.start_pivot()
+    s["scene"]["goal"] = {"x": float(start[0]) + 0.3, "y": float(start[1])}
+    result = plan(quadropod, primitives(quadropod), Failure(), np.random.default_rng(0), s)
+    assert result.success and result.iterations == 0 and result.plan_nodes == [0]
+    assert result.simulations == 0 and result.plan(["a"] * 4, 1.0) == []
+
+
+def test_unreachable_goal_fails_after_k_max_iterations(quadropod):
+    s = settings_with(quadropod, k_max=6)
+    s["scene"]["goal"] = {"x": 500.0, "y": 500.0}
+    result = plan(quadropod, primitives(quadropod), Failure(), np.random.default_rng(0), s)
+    assert not result.success and result.iterations == 6
+    assert len(result.tree.states) <= 7 and result.distance > 400
+
+
+def test_no_infeasible_expansion_enters_the_tree(quadropod):
+    # start right in front of the wall, so many expansions touch it
+    s = settings_with(quadropod, k_max=25, p_random=0.3)
+    wall = s["scene"]["obstacles"][0]
+    s["scene"]["goal"] = {"x": wall["x"] + 3.0, "y": 0.0}
+    start = quadropod.start.copy()
+    start[1] = (wall["x"] - wall["length"] / 2 - 2.6) * quadropod.size
+    seen = []
+    original = quadropod.simulate
+
+    def spy(x, failure, states=None):
+        out = original(x, failure, states)
+        seen.append(out)
+        return out
+
+    quadropod.simulate = spy
+    try:
+        result = plan(quadropod, primitives(quadropod), Failure(), np.random.default_rng(1), s, start=start)
+    finally:
+        del quadropod.simulate
+    infeasible = [o.end_state[k] for o in seen for k in np.flatnonzero(~o.feasible)]
+    feasible = [o.end_state[k] for o in seen for k in np.flatnonzero(o.feasible)]
+    assert infeasible, "the scene should produce infeasible expansions"
+    for state in result.tree.states[1:]:
+        assert any(np.array_equal(state, f) for f in feasible)
+        assert not any(np.array_equal(state, f) for f in infeasible)

@@ -1,0 +1,61 @@
+import pandas as pd
+import pytest
+
+from modexp import sratio
+
+
+def trials(rows):
+    """Hand-made trial rows: (robot, strategy, broken, successes out of 4 runs)."""
+    out = []
+    for robot, strategy, broken, successes in rows:
+        level = 0 if broken == "none" else broken.count("-") + 1
+        for run in range(4):
+            out.append({"robot": robot, "strategy": strategy, "broken": broken, "level": level, "run": run,
+                        "success": run < successes, "iterations": 10 + run, "wall_time": 1.0})
+    return pd.DataFrame(out)
+
+
+ROWS = [("q", "r", "none", 4), ("q", "r", "1", 4), ("q", "r", "2", 2), ("q", "r", "3", 0), ("q", "r", "4", 1),
+        ("q", "a", "1", 4), ("q", "a", "2", 3), ("q", "a", "3", 4), ("q", "a", "4", 4)]
+
+
+def test_sratio_is_the_percentage_of_successful_runs():
+    table = sratio.sratio(trials(ROWS)).set_index(["strategy", "broken"])
+    assert table.loc[("r", "none"), "sratio"] == 100.0
+    assert table.loc[("r", "2"), "sratio"] == 50.0
+    assert table.loc[("r", "3"), "sratio"] == 0.0
+    assert table.loc[("r", "4"), "sratio"] == 25.0
+    assert table.loc[("a", "2"), "sratio"] == 75.0
+    assert table.loc[("r", "2"), "mean_iterations"] == pytest.approx(11.5)
+
+
+def test_fig10_curve_matches_a_hand_count():
+    curve = sratio.curve(sratio.sratio(trials(ROWS)), thresholds=[0, 25, 50, 75, 100])
+    r1 = curve[(curve.strategy == "r") & (curve.level == 1)].set_index("threshold")["percent"]
+    # level-1 s-ratios of r: 100, 50, 0, 25 -> at least 0: 4/4, 25: 3/4, 50: 2/4, 75: 1/4, 100: 1/4
+    assert r1.to_dict() == {0: 100.0, 25: 75.0, 50: 50.0, 75: 25.0, 100: 25.0}
+    a1 = curve[(curve.strategy == "a") & (curve.level == 1)].set_index("threshold")["percent"]
+    # a: 100, 75, 100, 100
+    assert a1.to_dict() == {0: 100.0, 25: 100.0, 50: 100.0, 75: 100.0, 100: 75.0}
+    assert set(curve[curve.level == 1]["sets"]) == {4}
+
+
+def test_summary_shares_and_median_speed():
+    table = sratio.sratio(trials(ROWS))
+    speed = pd.DataFrame([{"robot": "q", "strategy": "r", "level": 1, "speed": v} for v in (1.0, 2.0, 4.0)]
+                         + [{"robot": "q", "strategy": "a", "level": 1, "speed": 3.0}])
+    summary = sratio.summary(table, speed).set_index(["level", "strategy"])
+    assert summary.loc[(1, "r"), "share_100"] == 25.0
+    assert summary.loc[(1, "r"), "share_50"] == 50.0
+    assert summary.loc[(1, "r"), "mean_sratio"] == pytest.approx(43.75)
+    assert summary.loc[(1, "r"), "median_speed"] == 2.0
+    assert summary.loc[(1, "a"), "share_100"] == 75.0
+    assert list(summary.reset_index()["strategy"][:1]) == ["r"]
+
+
+def test_speeds_count_infeasible_primitives_as_zero():
+    details = [{"robot": "q", "strategy": "m", "broken": "2-5", "primitives": [
+        {"name": "task1", "displacement": 2.5, "feasible": True},
+        {"name": "task2", "displacement": 9.0, "feasible": False}]}]
+    speed = sratio.speeds(details)
+    assert speed["speed"].tolist() == [2.5, 0.0] and speed["level"].tolist() == [2, 2]
