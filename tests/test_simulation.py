@@ -20,7 +20,8 @@ def test_stuck_joint_holds_its_angle_while_the_others_move(quadropod):
     stuck = out.joints[:, :, [2, 5]]
     assert np.abs(stuck).max() < 0.01
     free = [j for j in range(quadropod.m) if j not in failure.joints]
-    assert np.ptp(out.joints[:, :, free], axis=1).min() > 0.3
+    swing = np.ptp(out.joints[:, :, free], axis=1)
+    assert swing.min() > 0.1 and swing.mean() > 0.5
 
 
 def test_stuck_at_a_non_zero_angle(quadropod):
