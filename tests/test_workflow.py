@@ -1,0 +1,67 @@
+"""The whole workflow on the smoke config, in a temporary directory, then its report."""
+
+import subprocess
+import sys
+
+import mujoco
+import pandas as pd
+import pytest
+
+from conftest import ROOT
+
+
+def snakemake(workdir, *args, overlays=()):
+    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(workdir),
+           "--configfile", str(ROOT / "config/smoke.yaml"), *map(str, overlays), "--cores", "2", *args]
+    return subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+
+
+@pytest.fixture(scope="module")
+def smoke_study(tmp_path_factory):
+    workdir = tmp_path_factory.mktemp("smoke")
+    run = snakemake(workdir)
+    assert run.returncode == 0, run.stderr[-3000:]
+    return workdir
+
+
+def test_models_have_one_servo_per_module(smoke_study):
+    assert mujoco.MjModel.from_xml_path(str(smoke_study / "results/models/lizard.xml")).nu == 14
+    assert mujoco.MjModel.from_xml_path(str(smoke_study / "results/models/quadropod.xml")).nu == 9
+    assert (smoke_study / "results/models/dog.png").stat().st_size > 0
+
+
+def test_learning_and_evaluation_ran_for_every_strategy(smoke_study):
+    results = smoke_study / "results"
+    assert (results / "primitives/quadropod/predefined.json").exists()
+    for strategy in "ram":
+        trials = pd.read_csv(results / f"trials/quadropod/{strategy}/none.csv")
+        assert len(trials) == 2 and set(trials.strategy) == {strategy}
+    summary = pd.read_csv(results / "tables/summary.csv")
+    assert set(summary.strategy) == {"r", "a", "m"} and set(summary.robot) == {"lizard", "quadropod"}
+
+
+def test_report_holds_every_figure(smoke_study):
+    for name in ("fig07", "fig08_quadropod_2-6", "fig09", "fig10", "fig11"):
+        assert (smoke_study / f"results/figures/{name}.png").stat().st_size > 0
+        assert (smoke_study / f"results/figures/{name}.pdf").stat().st_size > 0
+    run = snakemake(smoke_study, "--report", "results/report.html")
+    assert run.returncode == 0, run.stderr[-3000:]
+    html = (smoke_study / "results/report.html").read_text(errors="ignore")
+    for name in ("fig07.png", "fig09.png", "fig10.png", "fig11.png", "summary.csv"):
+        assert name in html
+
+
+def test_nothing_is_left_to_do_and_a_rerun_is_a_no_op(smoke_study):
+    run = snakemake(smoke_study, "-n")
+    assert run.returncode == 0 and "Nothing to be done" in run.stdout + run.stderr
+
+
+def test_changing_the_planner_reruns_only_the_evaluation_and_what_follows(smoke_study, tmp_path):
+    overlay = tmp_path / "planner.yaml"
+    overlay.write_text("rrt: {k_max: 9}\n")
+    run = snakemake(smoke_study, "-n", overlays=[overlay])
+    out = run.stdout + run.stderr
+    assert run.returncode == 0
+    jobs = {line.split()[0] for line in out.split("Job stats:")[1].split("Reasons")[0].splitlines()[3:] if line.strip()}
+    assert "evaluate" in jobs and "tables" in jobs
+    assert not jobs & {"model", "predefined", "adapted", "taskbased"}
