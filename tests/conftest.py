@@ -50,6 +50,14 @@ def build_learner(config: dict, robot: str, tmp_dir: Path, threads: int = 1):
 
 
 @pytest.fixture(scope="session")
+def lizard(smoke_config, tmp_path_factory):
+    """The Lizard's joints are not in MuJoCo's depth-first order: catches qpos mix-ups."""
+    learner = build_learner(smoke_config, "lizard", tmp_path_factory.mktemp("models"))
+    yield learner
+    learner.sim.close()
+
+
+@pytest.fixture(scope="session")
 def quadropod(smoke_config, tmp_path_factory):
     learner = build_learner(smoke_config, "quadropod", tmp_path_factory.mktemp("models"))
     yield learner

@@ -29,6 +29,7 @@ def test_paper_config_has_the_papers_numbers(paper_config):
     (lambda c: c["rrt"].update(k_max=0), "k_max"),
     (lambda c: c["cpg"].update(tempo=1), "tempo"),
     (lambda c: c.update(colour="red"), "colour"),
+    (lambda c: c["figures"].update(fig11={"Dog": "1"}), "Dog"),
 ])
 def test_schema_refuses_bad_values_naming_the_key(paper_config, edit, key):
     config = copy.deepcopy(paper_config)
@@ -42,6 +43,7 @@ def test_schema_refuses_bad_values_naming_the_key(paper_config, edit, key):
     (lambda c: c.update(robots=["octopus"]), "octopus"),
     (lambda c: c["failures"].update(levels=[0, 10]), "failures.levels"),
     (lambda c: c["rrt"].update(examples={"quadropod": ["9-2"]}), "rrt.examples.quadropod"),
+    (lambda c: c["rrt"].update(examples={"dog": ["1-2"]}), "rrt.examples.dog"),
 ])
 def test_semantic_checks_name_the_key(paper_config, edit, key):
     config = copy.deepcopy(paper_config)

@@ -51,10 +51,20 @@ def rastrigin(x):
 def test_pso_finds_known_optima(f, dim, optimum, tol):
     lo, hi = np.full(dim, -5.12), np.full(dim, 5.12)
     settings = dict(PSO, iterations=300 if f is not sphere else 200)
-    swarm = minimise(f, lo, hi, settings, np.random.default_rng(7))
+    seen = []
+
+    def recorded(x):
+        cost = f(x)
+        seen.append((x.copy(), cost))
+        return cost
+
+    swarm = minimise(recorded, lo, hi, settings, np.random.default_rng(7))
     assert np.abs(swarm.best - optimum).max() < tol
     assert swarm.best_cost == pytest.approx(f(optimum[None])[0], abs=1e-2)
-    assert all(a >= b for a, b in zip(swarm.history, swarm.history[1:]))  # the best never gets worse
+    assert swarm.evaluations == settings["particles"] * settings["iterations"]
+    xs, costs = np.concatenate([x for x, _ in seen]), np.concatenate([c for _, c in seen])
+    assert swarm.best_cost == costs.min()  # the best is the best point it ever evaluated
+    assert np.array_equal(swarm.best, xs[np.argmin(costs)])
 
 
 def test_pso_stays_in_bounds_and_is_seeded():

@@ -22,7 +22,13 @@ def test_model_compiles_with_one_servo_per_module_and_one_free_joint(name, m, pa
     for k in range(m):
         joint = model.actuator_trnid[k, 0]
         assert mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, joint) == f"j{k}"
-    assert len(set(joint_qpos(model, m))) == m
+    qpos = joint_qpos(model, m)
+    for k in range(m):
+        joint = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, f"j{k}")
+        assert qpos[k] == model.jnt_qposadr[joint]
+        assert model.eq_obj1id[k] == joint  # lock k holds module k's hinge
+    if name == "lizard":  # MuJoCo numbers joints depth-first, not in module order
+        assert list(qpos) != sorted(qpos)
 
 
 def test_scene_is_part_of_the_model(paper_config):
@@ -30,9 +36,10 @@ def test_scene_is_part_of_the_model(paper_config):
     model = compile_model(model_xml(robot, paper_config))
     names = {mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) for g in range(model.ngeom)}
     assert {"ground", "obstacle0"} <= names
-    goal = model.site("goal").pos
+    wall = paper_config["scene"]["obstacles"][0]
     size = paper_config["module"]["size"]
-    assert goal[0] == pytest.approx(paper_config["scene"]["goal"]["x"] * size)
+    assert model.geom("obstacle0").pos[0] == pytest.approx(wall["x"] * size)
+    assert model.geom("obstacle0").size[1] == pytest.approx(wall["width"] * size / 2)
 
 
 def test_robot_starts_resting_on_the_ground(paper_config):

@@ -12,24 +12,24 @@ def random_x(learner, n, seed=0):
     return np.random.default_rng(seed).uniform(lo, hi, size=(n, lo.size))
 
 
-def test_stuck_joint_holds_its_angle_while_the_others_move(quadropod):
-    x = random_x(quadropod, 6)
+def test_stuck_joint_holds_its_angle_while_the_others_move(lizard):
+    x = random_x(lizard, 6)
     x[:, 0::4], x[:, 2::4] = 1.0, 4.0  # large, fast swings everywhere
-    failure = Failure.at_start([2, 5])
-    out = quadropod.simulate(x, failure)
-    stuck = out.joints[:, :, [2, 5]]
+    failure = Failure.at_start([3, 7, 12])  # modules whose qpos slots are not their indices
+    out = lizard.simulate(x, failure)
+    stuck = out.joints[:, :, [3, 7, 12]]
     assert np.abs(stuck).max() < 0.01
-    free = [j for j in range(quadropod.m) if j not in failure.joints]
+    free = [j for j in range(lizard.m) if j not in failure.joints]
     swing = np.ptp(out.joints[:, :, free], axis=1)
     assert swing.min() > 0.1 and swing.mean() > 0.5
 
 
-def test_stuck_at_a_non_zero_angle(quadropod):
-    start = quadropod.start.copy()
-    start[1 + quadropod.sim.joint_qpos[4]] = 0.4
-    failure = Failure((4,), (0.4,))
-    out = quadropod.sim.run(start, quadropod.controls(random_x(quadropod, 3)), failure)
-    assert np.abs(out.joints[:, :, 4] - 0.4).max() < 0.01
+def test_stuck_at_a_non_zero_angle(lizard):
+    start = lizard.start.copy()
+    start[1 + lizard.sim.joint_qpos[8]] = 0.4
+    failure = Failure((8,), (0.4,))
+    out = lizard.sim.run(start, lizard.controls(random_x(lizard, 3)), failure)
+    assert np.abs(out.joints[:, :, 8] - 0.4).max() < 0.01
 
 
 def test_one_batch_mixes_failure_sets(quadropod):

@@ -56,9 +56,11 @@ def test_nothing_is_left_to_do_and_a_rerun_is_a_no_op(smoke_study):
     assert run.returncode == 0 and "Nothing to be done" in run.stdout + run.stderr
 
 
-def test_changing_the_planner_reruns_only_the_evaluation_and_what_follows(smoke_study, tmp_path):
+@pytest.mark.parametrize("change", ["rrt: {k_max: 9}", "scene: {bounds: {x: [-5.0, 20.0], y: [-9.0, 9.0]}}",
+                                    "scene: {goal: {x: 15.0, y: 1.0}}"])
+def test_changing_the_planner_reruns_only_the_evaluation_and_what_follows(smoke_study, tmp_path, change):
     overlay = tmp_path / "planner.yaml"
-    overlay.write_text("rrt: {k_max: 9}\n")
+    overlay.write_text(change + "\n")
     run = snakemake(smoke_study, "-n", overlays=[overlay])
     out = run.stdout + run.stderr
     assert run.returncode == 0

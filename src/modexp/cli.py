@@ -63,7 +63,7 @@ def _learn(args, kind: str) -> None:
     if kind == "predefined":
         result = learn_predefined(learner, failure, seed)
     elif kind == "adapted":
-        result = learn_predefined(learner, failure, seed, start=parameters(read_json(args.start)))
+        result = learn_predefined(learner, failure, seed, start=parameters(read_json(args.start), learner.m))
         result["kind"] = "adapted"
     else:
         result = learn_taskbased(learner, failure, seed)
@@ -126,12 +126,15 @@ def cmd_figure(args) -> None:
         figures.fig07_gallery({path: load_robot(path) for path in args.robots}, args.out)
     elif args.name == "fig08":
         trees = {read_json(p)["strategy"]: read_json(p)["tree"] for p in args.details}
-        figures.fig08_trees(trees, args.robot, args.broken, _settings(args.settings)["scene"], args.out)
+        settings = _settings(args.settings)
+        figures.fig08_trees(trees, args.robot, args.broken, settings["scene"], settings["rrt"]["d_goal"], args.out)
     elif args.name == "fig09":
         figures.fig09_speed(pd.read_csv(args.table, dtype={"broken": str}), args.out)
     elif args.name == "fig10":
         figures.fig10_curves(pd.read_csv(args.table), args.out)
     elif args.name == "fig11":
+        if not len(args.robots) == len(args.sets) == len(args.primitives) // 4 or len(args.primitives) % 4:
+            raise ValueError("fig11 needs, per robot, one failure set and four primitives files")
         files = iter(args.primitives)  # per row: healthy predefined, r executed, adapted, task-based
         rows = []
         for robot_path, broken in zip(args.robots, args.sets):
@@ -153,7 +156,7 @@ def parser() -> argparse.ArgumentParser:
     sub = top.add_subparsers(dest="command", required=True)
     p = sub.add_parser("model", help="robot file -> MJCF in the scene, and its schematic")
     p.add_argument("--robot", required=True, help="robot YAML file")
-    p.add_argument("--settings", required=True, help="JSON: module, servo, physics, scene sections")
+    p.add_argument("--settings", required=True, help="JSON: module, servo, physics sections and scene.start, scene.obstacles")
     p.add_argument("--xml", required=True, help="output MJCF path")
     p.add_argument("--schematic", required=True, help="output PNG path")
     p.set_defaults(func=cmd_model)
@@ -191,7 +194,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--details", nargs="*", default=[], help="fig08: the trials JSONs of r, a and m")
     p.add_argument("--robot", help="fig08: robot name")
     p.add_argument("--broken", help="fig08: failure set")
-    p.add_argument("--settings", default="{}", help="fig08: JSON with the scene section")
+    p.add_argument("--settings", default="{}", help="fig08: JSON with the scene and rrt sections")
     p.add_argument("--table", help="fig09: speed.csv; fig10: fig10.csv")
     p.set_defaults(func=cmd_figure)
     return top
@@ -201,8 +204,11 @@ def main(argv=None) -> int:
     args = parser().parse_args(argv)
     try:
         args.func(args)
-    except (RobotError, ValueError, KeyError) as err:
+    except (RobotError, ValueError, OSError) as err:
         print(f"modexp {args.command}: {err}", file=sys.stderr)
+        return 2
+    except KeyError as err:
+        print(f"modexp {args.command}: --settings lacks the config section or key {err}", file=sys.stderr)
         return 2
     return 0
 

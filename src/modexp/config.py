@@ -52,8 +52,8 @@ def check(config: dict) -> dict[str, Robot]:
             raise ConfigError(f"failures.levels: {too_many} broken modules exceed the {robots[name].m} modules of {name}")
     for key, table in (("rrt.examples", config["rrt"]["examples"]), ("figures.fig11", config["figures"]["fig11"])):
         for name, sets in table.items():
-            if name not in robots:
-                raise ConfigError(f"{key}.{name}: not a robot of this study")
+            if key == "rrt.examples" and name not in config["robots"]:
+                raise ConfigError(f"{key}.{name}: trees are drawn for the failure study's robots {config['robots']}")
             for text in [sets] if isinstance(sets, str) else sets:
                 try:
                     failure.parse(text, robots[name].m)

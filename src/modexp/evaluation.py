@@ -26,7 +26,7 @@ def execute(learner: Learner, primitives_json: dict, failure: Failure) -> list[d
     Speed is the pivot's planar displacement over tau in module sizes, comparable across
     strategies (Fig. 9); predefined primitives also get D - d towards their own direction.
     """
-    x = parameters(primitives_json)
+    x = parameters(primitives_json, learner.m)
     outcome = learner.simulate(x, failure)
     names = [p["name"] for p in primitives_json["primitives"]]
     if primitives_json["kind"] == "taskbased":
@@ -42,7 +42,7 @@ def execute(learner: Learner, primitives_json: dict, failure: Failure) -> list[d
 def evaluate(learner: Learner, primitives_json: dict, failure: Failure, robot: str, strategy: str):
     """rrt.runs seeded RRT-MP runs; returns the trial rows, the plans and run 0's tree."""
     settings = learner.settings
-    primitives = parameters(primitives_json)
+    primitives = parameters(primitives_json, learner.m)
     names = [p["name"] for p in primitives_json["primitives"]]
     rows, plans, tree = [], [], None
     for run in range(settings["rrt"]["runs"]):

@@ -38,23 +38,23 @@ def fig07_gallery(robots: dict, png) -> None:
     save(fig, png)
 
 
-def _scene(ax, scene: dict) -> None:
+def _scene(ax, scene: dict, d_goal: float) -> None:
     for ob in scene["obstacles"]:
         ax.add_patch(Rectangle((ob["x"] - ob["length"] / 2, ob["y"] - ob["width"] / 2), ob["length"], ob["width"],
                                color="#7f5f5f"))
     ax.plot(scene["start"]["x"], scene["start"]["y"], "bs", ms=7, label="start")
-    ax.add_patch(Circle((scene["goal"]["x"], scene["goal"]["y"]), 1.0, color="#2ca02c", alpha=0.5))
+    ax.add_patch(Circle((scene["goal"]["x"], scene["goal"]["y"]), d_goal, color="#2ca02c", alpha=0.5))
     ax.plot(scene["goal"]["x"], scene["goal"]["y"], "g*", ms=10, label="goal")
     ax.set_xlim(*scene["bounds"]["x"])
     ax.set_ylim(*scene["bounds"]["y"])
     ax.set_aspect("equal")
 
 
-def fig08_trees(trees: dict, robot: str, broken: str, scene: dict, png) -> None:
+def fig08_trees(trees: dict, robot: str, broken: str, scene: dict, d_goal: float, png) -> None:
     """RRT-MP trees of the three strategies on one failure set, with the scene and the plan."""
     fig, axes = plt.subplots(1, len(trees), figsize=(4.2 * len(trees), 4.4), squeeze=False)
     for ax, (strategy, tree) in zip(axes[0], trees.items()):
-        _scene(ax, scene)
+        _scene(ax, scene, d_goal)
         pivots = np.array(tree["pivot"])
         for node, parent in enumerate(tree["parent"]):
             if parent >= 0:

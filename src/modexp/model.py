@@ -1,4 +1,5 @@
-"""MJCF of a robot in the study's scene, built with dm_control.mjcf.
+"""MJCF of a robot in the study's scene (ground, obstacles, the robot at the start), built
+with dm_control.mjcf. The goal and the sampling bounds belong to the planner, not the model.
 
 A module is a cube of one module size made of two halves, a stator (towards the parent)
 and a rotor, joined at the cube's centre by one hinge driven by a position servo. Children
@@ -80,12 +81,6 @@ def _add_scene(root, settings: dict) -> None:
                      pos=[obstacle["x"] * size, obstacle["y"] * size, obstacle["height"] * size / 2],
                      size=[obstacle["length"] * size / 2, obstacle["width"] * size / 2, obstacle["height"] * size / 2],
                      rgba=[0.6, 0.3, 0.3, 1])
-    root.worldbody.add("site", name="goal", type="cylinder",
-                       pos=[scene["goal"]["x"] * size, scene["goal"]["y"] * size, 0.001],
-                       size=[size, 0.001], rgba=[0.1, 0.8, 0.1, 0.5])
-    root.worldbody.add("site", name="start", type="sphere",
-                       pos=[scene["start"]["x"] * size, scene["start"]["y"] * size, 0.001],
-                       size=[0.2 * size], rgba=[0.1, 0.1, 0.9, 0.5])
 
 
 def build_mjcf(robot: Robot, settings: dict) -> mjcf.RootElement:

@@ -68,6 +68,11 @@ class Learner:
         states = self.start if states is None else states
         return self.sim.run(states, self.controls(x), failure)
 
+    @property
+    def _kept(self) -> np.ndarray:
+        """Trajectory samples kept in the JSON: every TRAJECTORY_STRIDE-th and the last."""
+        return np.unique(np.r_[0:self.nstep + 1:TRAJECTORY_STRIDE, self.nstep])
+
     def start_pivot(self) -> np.ndarray:
         return self.start[1:4] / self.size
 
@@ -88,7 +93,7 @@ class Learner:
                 "reason": REASONS[int(outcome.reason[k])],
                 "end_pose": {"x": end[0], "y": end[1], "z": end[2], "yaw": float(outcome.heading[k])},
                 "displacement": float(np.linalg.norm(end[:2] - self.start_pivot()[:2])),
-                "trajectory": (outcome.pivot[k, ::TRAJECTORY_STRIDE, :2] / self.size).round(4).tolist(),
+                "trajectory": (outcome.pivot[k, self._kept, :2] / self.size).round(4).tolist(),
             })
         return out
 
@@ -167,6 +172,10 @@ def learn_taskbased(learner: Learner, failure: Failure, seed: np.random.SeedSequ
     }
 
 
-def parameters(primitives_json: dict) -> np.ndarray:
-    """The x^p of each primitive in a primitives JSON, as rows (K, 4m)."""
-    return np.array([np.ravel(p["params"]) for p in primitives_json["primitives"]])
+def parameters(primitives_json: dict, m: int | None = None) -> np.ndarray:
+    """The x^p of each primitive in a primitives JSON, as rows (K, 4m); with `m`, refuse
+    primitives made for a robot with another number of modules."""
+    x = np.array([np.ravel(p["params"]) for p in primitives_json["primitives"]])
+    if m is not None and (x.ndim != 2 or x.shape[1] != 4 * m):
+        raise ValueError(f"primitives of robot {primitives_json.get('robot')!r} do not fit a robot of {m} modules")
+    return x

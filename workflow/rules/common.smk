@@ -24,9 +24,12 @@ def robot_file(wildcards):
     return os.path.join(config["robot_dir"], f"{wildcards.robot}.yaml")
 
 
-def settings(*sections):
-    """The config sections a stage reads, as one JSON string (a rule's params)."""
-    return json.dumps({key: config[key] for key in sections}, sort_keys=True)
+def settings(*sections, **parts):
+    """The config sections a stage reads, as one JSON string (a rule's params); `parts` picks
+    some keys of a section, so a stage reruns only when what it reads changes."""
+    chosen = {key: config[key] for key in sections}
+    chosen.update({key: {k: config[key][k] for k in keys} for key, keys in parts.items()})
+    return json.dumps(chosen, sort_keys=True)
 
 
 wildcard_constraints:
@@ -35,14 +38,10 @@ wildcard_constraints:
 
 
 def study_sets(robot):
-    """The failure sets evaluated for a study robot: every combination per level (or the
-    config's seeded sample), plus the sets the figures need as examples."""
+    """The failure sets of a study robot: every combination per level, or the config's seeded
+    sample. The figures' example sets are built on demand and stay out of the tables."""
     m = ROBOTS[robot].m
-    sets = failure.failure_sets(m, config["failures"]["levels"], config["failures"]["sample"], config["seed"])
-    extra = list(config["rrt"]["examples"].get(robot, []))
-    if robot in config["figures"]["fig11"]:
-        extra.append(config["figures"]["fig11"][robot])
-    return sets + [s for s in dict.fromkeys(extra) if s not in sets]
+    return failure.failure_sets(m, config["failures"]["levels"], config["failures"]["sample"], config["seed"])
 
 
 SETS = {robot: study_sets(robot) for robot in STUDY}

@@ -43,7 +43,7 @@ rule fig08:
         png=report("results/figures/fig08_{robot}_{broken}.png", caption=caption("fig08"), category="Figures"),
         pdf="results/figures/fig08_{robot}_{broken}.pdf",
     params:
-        settings=lambda wildcards: settings("scene"),
+        settings=lambda wildcards: settings("scene", "rrt"),
     log:
         "results/logs/fig08_{robot}_{broken}.log",
     shell:

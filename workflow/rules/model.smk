@@ -8,7 +8,7 @@ rule model:
         xml="results/models/{robot}.xml",
         schematic="results/models/{robot}.png",
     params:
-        settings=lambda wildcards: settings("module", "servo", "physics", "scene"),
+        settings=lambda wildcards: settings("module", "servo", "physics", scene=("start", "obstacles")),
     log:
         "results/logs/model/{robot}.log",
     shell:

@@ -155,6 +155,7 @@ properties:
       cache: {type: boolean, default: true}
       examples:
         type: object
+        propertyNames: {$ref: "#/definitions/name"}
         additionalProperties: {type: array, items: {type: string}}
         default: {}
     default: {}
@@ -164,6 +165,7 @@ properties:
     properties:
       fig11:
         type: object
+        propertyNames: {$ref: "#/definitions/name"}
         additionalProperties: {type: string}
         default: {}
     default: {}

@@ -1,0 +1,38 @@
+"""Bad input on the command line: one clear error, a non-zero exit, no output written."""
+
+import json
+import subprocess
+import sys
+
+import yaml
+
+from conftest import ROOT
+
+
+def modexp(*args):
+    return subprocess.run([sys.executable, "-m", "modexp", *map(str, args)], capture_output=True, text=True, cwd=ROOT)
+
+
+def test_malformed_robot_file_names_the_module_and_writes_nothing(tmp_path, smoke_config):
+    data = yaml.safe_load((ROOT / "config/robots/quadropod.yaml").read_text())
+    data["modules"][4]["parent"] = 77
+    robot = tmp_path / "bad.yaml"
+    robot.write_text(yaml.safe_dump(data))
+    settings = json.dumps({k: smoke_config[k] for k in ("module", "servo", "physics", "scene")})
+    run = modexp("model", "--robot", robot, "--settings", settings, "--xml", tmp_path / "m.xml",
+                 "--schematic", tmp_path / "m.png")
+    assert run.returncode == 2
+    assert "module 4: unknown parent 77" in run.stderr and "Traceback" not in run.stderr
+    assert not (tmp_path / "m.xml").exists() and not (tmp_path / "m.png").exists()
+
+
+def test_missing_input_file_and_bad_settings_are_one_line_errors(tmp_path):
+    run = modexp("evaluate", "--model", tmp_path / "none.xml", "--robot", "q", "--strategy", "r",
+                 "--primitives", tmp_path / "p.json", "--settings", "{}", "--out", tmp_path / "t.csv",
+                 "--details", tmp_path / "t.json")
+    assert run.returncode == 2 and "Traceback" not in run.stderr and "none.xml" in run.stderr
+    run = modexp("predefined", "--model", tmp_path / "m.xml", "--robot", "q", "--settings", "[1,", "--out", tmp_path / "o")
+    assert run.returncode != 0 and "not valid JSON" in run.stderr
+    run = modexp("evaluate", "--strategy", "x")
+    assert run.returncode == 2 and "invalid choice" in run.stderr
+    assert list(tmp_path.iterdir()) == []
