@@ -49,13 +49,17 @@ def main() -> None:
         batch, nstep = n * len(names), learner.nstep
         failure = Failure()
 
+        start = [s.x.copy() for s in swarms]
+
         def modexp_iteration():
+            for s, x0 in zip(swarms, start):  # the same particles each time, as the bare call
+                s.x = x0.copy()
             x = np.concatenate([s.ask() for s in swarms])
             f = _predefined_costs(learner, directions, learner.simulate(x, failure))
             for k, s in enumerate(swarms):
                 s.tell(-f[k * n:(k + 1) * n])
 
-        x = np.concatenate([s.ask() for s in swarms])
+        x = np.concatenate(start)
         controls = np.concatenate([learner.controls(x), np.zeros((batch, nstep, learner.sim.model.neq))], axis=2)
         states = np.repeat(learner.start[None], batch, axis=0)
         datas = learner.sim.datas

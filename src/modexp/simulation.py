@@ -101,6 +101,8 @@ class Simulator:
                 controls[k, :, joint] = angle
                 locks[k, :, joint] = 1
         models = [self.model_for(f) for f in failures]
+        if all(m is models[0] for m in models):
+            models = models[0]  # one failure set: hand rollout the model once
         with np.errstate(all="ignore"):
             state, sensordata = self.pool.rollout(models, self.datas, states, np.concatenate([controls, locks], axis=2),
                                                   control_spec=CONTROL)
