@@ -36,3 +36,31 @@ def test_missing_input_file_and_bad_settings_are_one_line_errors(tmp_path):
     run = modexp("evaluate", "--strategy", "x")
     assert run.returncode == 2 and "invalid choice" in run.stderr
     assert list(tmp_path.iterdir()) == []
+
+
+def test_same_seed_same_results_at_one_and_two_threads(tmp_path, smoke_config):
+    """Learning and evaluation jobs give identical outputs whatever the thread count."""
+    from modexp.model import model_xml
+    from modexp.robot import load_robot
+
+    model = tmp_path / "quadropod.xml"
+    model.write_text(model_xml(load_robot(ROOT / "config/robots/quadropod.yaml"), smoke_config))
+    settings = json.dumps({k: smoke_config[k] for k in ("seed", "module", "cpg", "pso", "primitives", "rrt", "scene")})
+    outputs = {}
+    for threads in (1, 2):
+        learned = tmp_path / f"taskbased{threads}.json"
+        run = modexp("taskbased", "--model", model, "--robot", "quadropod", "--broken", "2-6", "--settings", settings,
+                     "--threads", threads, "--out", learned)
+        assert run.returncode == 0, run.stderr
+        trials = tmp_path / f"trials{threads}.csv"
+        run = modexp("evaluate", "--model", model, "--robot", "quadropod", "--broken", "2-6", "--strategy", "m",
+                     "--primitives", learned, "--settings", settings, "--threads", threads, "--out", trials,
+                     "--details", tmp_path / f"details{threads}.json")
+        assert run.returncode == 0, run.stderr
+        primitives = json.loads(learned.read_text())
+        outputs[threads] = (primitives["primitives"], primitives["history"],
+                            trials.read_text().splitlines(), json.loads((tmp_path / f"details{threads}.json").read_text()))
+    one, two = outputs[1], outputs[2]
+    assert one[0] == two[0] and one[1] == two[1]  # the same primitives and PSO history
+    assert [r.rsplit(",", 1)[0] for r in one[2]] == [r.rsplit(",", 1)[0] for r in two[2]]  # all but wall_time
+    assert one[3] == two[3]  # plans, tree and executed primitives
