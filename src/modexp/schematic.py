@@ -16,19 +16,22 @@ PIVOT_EDGE = "#111111"
 
 
 def draw(robot: Robot, ax, broken=(), title: str | None = None) -> None:
-    """Draw the robot seen from above; modules stacked in z are drawn lighter and offset."""
+    """Draw the robot seen from above; modules below the pivot's layer are drawn lighter,
+    shifted down-left, labelled in their visible corner, so the module above stays readable."""
     frames = robot.frames()
     for index in sorted(frames, key=lambda i: frames[i][0][2]):
         (x, y, z), rot = frames[index]
-        shift = 0.12 * z
+        shift = 0.3 * z
         colour = BROKEN_COLOUR if index in broken else HEALTHY_COLOUR
         ax.add_patch(Rectangle((x - 0.45 + shift, y - 0.45 + shift), 0.9, 0.9, facecolor=colour,
                                alpha=1.0 if z >= 0 else 0.55,
                                edgecolor=PIVOT_EDGE, linewidth=2.5 if index == robot.pivot else 0.8))
         axis = rot[:, 1] if robot.modules[index].hinge == "pitch" else rot[:, 2]
         hinge_mark = "|" if abs(axis[1]) > 0.5 else ("-" if abs(axis[0]) > 0.5 else "o")
-        ax.text(x + shift, y + shift, f"{index}\n{hinge_mark}", ha="center", va="center", color="white",
-                fontsize=8, fontweight="bold", linespacing=0.9)
+        low = z < 0
+        ax.text(x + shift - 0.28 * low, y + shift + 0.28 * low, f"{index}" if low else f"{index}\n{hinge_mark}",
+                ha="center", va="center", color="black" if low else "white", fontsize=6 if low else 8,
+                fontweight="bold", linespacing=0.9, zorder=5)
     cells = [pos for pos, _ in frames.values()]
     xs, ys = [c[0] for c in cells], [c[1] for c in cells]
     ax.set_xlim(min(xs) - 1, max(xs) + 1)
