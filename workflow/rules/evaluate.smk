@@ -1,5 +1,6 @@
 # Stage 3: RRT-MP failure-recovery evaluation, rrt.runs runs per robot, strategy and failure set.
 RUN_SETTINGS = ("seed", "module", "cpg", "primitives", "rrt", "scene")
+RUN_CODE = code("rrt_mp", "evaluation", "cpg", "simulation", "cost", "primitive", "failure")
 
 
 def strategy_primitives(wildcards):
@@ -21,6 +22,7 @@ rule evaluate:
         strategy="r|a|m",
     params:
         settings=lambda wildcards: settings(*RUN_SETTINGS),
+        code=RUN_CODE,
     threads: config["threads"]
     log:
         "results/logs/evaluate/{robot}/{strategy}/{broken}.log",
@@ -42,6 +44,7 @@ rule execute:
         strategy="r|a|m",
     params:
         settings=lambda wildcards: settings(*RUN_SETTINGS),
+        code=RUN_CODE,
     log:
         "results/logs/execute/{robot}/{strategy}/{broken}.log",
     shell:

@@ -1,5 +1,6 @@
 # Stage 4: s-ratio tables, the paper's figures, and what the report shows.
 FIG11 = config["figures"]["fig11"]
+FIGURE_CODE = code("figures", "schematic")
 EXAMPLES = [(robot, broken) for robot, sets in config["rrt"]["examples"].items() if robot in STUDY for broken in sets]
 
 
@@ -11,6 +12,8 @@ rule tables:
     input:
         trials=per_set("results/trials/{robot}/{strategy}/{broken}.csv"),
         details=per_set("results/trials/{robot}/{strategy}/{broken}.json"),
+    params:
+        code=code("sratio"),
     output:
         sratio=report("results/tables/sratio.csv", caption=caption("sratio"), category="Tables"),
         summary=report("results/tables/summary.csv", caption=caption("summary"), category="Tables"),
@@ -30,6 +33,8 @@ rule fig07:
     output:
         png=report("results/figures/fig07.png", caption=caption("fig07"), category="Figures"),
         pdf="results/figures/fig07.pdf",
+    params:
+        code=FIGURE_CODE,
     log:
         "results/logs/fig07.log",
     shell:
@@ -44,6 +49,7 @@ rule fig08:
         pdf="results/figures/fig08_{robot}_{broken}.pdf",
     params:
         settings=lambda wildcards: settings("scene", "rrt"),
+        code=FIGURE_CODE,
     log:
         "results/logs/fig08_{robot}_{broken}.log",
     shell:
@@ -57,6 +63,8 @@ rule fig09:
     output:
         png=report("results/figures/fig09.png", caption=caption("fig09"), category="Figures"),
         pdf="results/figures/fig09.pdf",
+    params:
+        code=FIGURE_CODE,
     log:
         "results/logs/fig09.log",
     shell:
@@ -69,6 +77,8 @@ rule fig10:
     output:
         png=report("results/figures/fig10.png", caption=caption("fig10"), category="Figures"),
         pdf="results/figures/fig10.pdf",
+    params:
+        code=FIGURE_CODE,
     log:
         "results/logs/fig10.log",
     shell:
@@ -94,6 +104,7 @@ rule fig11:
         pdf="results/figures/fig11.pdf",
     params:
         sets=" ".join(FIG11.values()),
+        code=FIGURE_CODE,
     log:
         "results/logs/fig11.log",
     shell:

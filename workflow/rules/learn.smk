@@ -1,5 +1,6 @@
 # Stage 2: learning the motion primitives with PSO (paper Sec. IV, V-A).
 LEARN_SETTINGS = ("seed", "module", "cpg", "pso", "primitives")
+LEARN_CODE = code("cpg", "simulation", "pso", "cost", "primitive", "failure")
 
 
 rule predefined:
@@ -9,6 +10,7 @@ rule predefined:
         "results/primitives/{robot}/predefined.json",
     params:
         settings=lambda wildcards: settings(*LEARN_SETTINGS),
+        code=LEARN_CODE,
     threads: config["threads"]
     log:
         "results/logs/predefined/{robot}.log",
@@ -27,6 +29,7 @@ rule adapted:
         "results/primitives/{robot}/adapted/{broken}.json",
     params:
         settings=lambda wildcards: settings(*LEARN_SETTINGS),
+        code=LEARN_CODE,
     threads: config["threads"]
     log:
         "results/logs/adapted/{robot}/{broken}.log",
@@ -44,6 +47,7 @@ rule taskbased:
         "results/primitives/{robot}/taskbased/{broken}.json",
     params:
         settings=lambda wildcards: settings(*LEARN_SETTINGS),
+        code=LEARN_CODE,
     threads: config["threads"]
     log:
         "results/logs/taskbased/{robot}/{broken}.log",
