@@ -25,7 +25,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from conftest import build_learner, load_config  # noqa: E402
 from modexp.failure import Failure  # noqa: E402
-from modexp.primitive import _predefined_costs, learn_predefined, seed_for  # noqa: E402
+from modexp.primitive import learn_predefined, predefined_costs, seed_for  # noqa: E402
 from modexp.pso import PSO  # noqa: E402
 from modexp.simulation import CONTROL  # noqa: E402
 
@@ -55,7 +55,7 @@ def main() -> None:
             for s, x0 in zip(swarms, start):  # the same particles each time, as the bare call
                 s.x = x0.copy()
             x = np.concatenate([s.ask() for s in swarms])
-            f = _predefined_costs(learner, directions, learner.simulate(x, failure))
+            f = predefined_costs(learner, directions, learner.simulate(x, failure))
             for k, s in enumerate(swarms):
                 s.tell(-f[k * n:(k + 1) * n])
 

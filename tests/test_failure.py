@@ -6,7 +6,6 @@ from modexp import failure
 def test_paper_counts():
     assert len(failure.failure_sets(9, [0, 1, 2, 3])) == 130  # Quadropod
     assert len(failure.failure_sets(14, [0, 1, 2, 3])) == 470  # Lizard
-    assert failure.count(14, [0, 1, 2, 3]) == 470
 
 
 def test_names_are_stable_and_round_trip():

@@ -74,7 +74,7 @@ def test_no_infeasible_expansion_enters_the_tree(quadropod):
     wall = s["scene"]["obstacles"][0]
     s["scene"]["goal"] = {"x": wall["x"] + 3.0, "y": 0.0}
     start = quadropod.start.copy()
-    start[1] = (wall["x"] - wall["length"] / 2 - 2.6) * quadropod.size
+    start[1] = (wall["x"] - wall["length"] / 2 - 3.0) * quadropod.size
     seen = []
     original = quadropod.simulate
 
@@ -91,6 +91,7 @@ def test_no_infeasible_expansion_enters_the_tree(quadropod):
     infeasible = [o.end_state[k] for o in seen for k in np.flatnonzero(~o.feasible)]
     feasible = [o.end_state[k] for o in seen for k in np.flatnonzero(o.feasible)]
     assert infeasible, "the scene should produce infeasible expansions"
+    assert len(result.tree.states) > 3 and len(infeasible) > 3
     for state in result.tree.states[1:]:
         assert any(np.array_equal(state, f) for f in feasible)
         assert not any(np.array_equal(state, f) for f in infeasible)

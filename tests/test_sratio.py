@@ -50,7 +50,7 @@ def test_summary_shares_and_median_speed():
     assert summary.loc[(1, "r"), "mean_sratio"] == pytest.approx(43.75)
     assert summary.loc[(1, "r"), "median_speed"] == 2.0
     assert summary.loc[(1, "a"), "share_100"] == 75.0
-    assert list(summary.reset_index()["strategy"][:1]) == ["r"]
+    assert list(summary.loc[1].index) == ["r", "a"]  # the paper's order, not the alphabet's
 
 
 def test_speeds_count_infeasible_primitives_as_zero():

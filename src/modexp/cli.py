@@ -125,7 +125,8 @@ def cmd_figure(args) -> None:
     if args.name == "fig07":
         figures.fig07_gallery({path: load_robot(path) for path in args.robots}, args.out)
     elif args.name == "fig08":
-        trees = {read_json(p)["strategy"]: read_json(p)["tree"] for p in args.details}
+        details = [read_json(p) for p in args.details]
+        trees = {d["strategy"]: d["tree"] for d in details}
         settings = _settings(args.settings)
         figures.fig08_trees(trees, args.robot, args.broken, settings["scene"], settings["rrt"]["d_goal"], args.out)
     elif args.name == "fig09":

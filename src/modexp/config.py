@@ -11,9 +11,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from . import failure
+from .cpg import PARAMETERS
 from .robot import Robot, RobotError, load_robot
-
-RANGES = ("amplitude", "offset", "frequency", "phase")
 
 
 class ConfigError(ValueError):
@@ -32,7 +31,7 @@ def study_robots(config: dict) -> list[str]:
 
 def check(config: dict) -> dict[str, Robot]:
     """Raise ConfigError naming the key of the first problem; return the parsed robots."""
-    for key in RANGES:
+    for key in PARAMETERS:
         lo, hi = config["cpg"][key]
         if lo > hi:
             raise ConfigError(f"cpg.{key}: lower bound {lo} is above upper bound {hi}")

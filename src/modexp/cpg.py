@@ -12,10 +12,6 @@ import numpy as np
 PARAMETERS = ("amplitude", "offset", "frequency", "phase")
 
 
-def dimension(m: int) -> int:
-    return 4 * m
-
-
 def bounds(m: int, cpg: dict) -> tuple[np.ndarray, np.ndarray]:
     """Lower and upper bounds of x^p for m joints, from the config's cpg section."""
     lo = np.array([cpg[name][0] for name in PARAMETERS], dtype=float)

@@ -10,9 +10,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from . import cost
+from . import failure as failures
 from .failure import Failure
-from .primitive import Learner, parameters, seed_for
+from .primitive import Learner, parameters, predefined_costs, seed_for
 from .rrt_mp import plan
 
 STRATEGIES = ("r", "a", "m")
@@ -32,10 +32,7 @@ def execute(learner: Learner, primitives_json: dict, failure: Failure) -> list[d
     if primitives_json["kind"] == "taskbased":
         costs = np.full(len(names), np.nan)
     else:
-        start = learner.start_pivot()
-        goals = [cost.virtual_goal(start, learner.start_heading(), n, learner.settings["primitives"]["virtual_goal"])
-                 for n in names]
-        costs = cost.progress(start, outcome.pivot[:, -1] / learner.size, np.array(goals), outcome.feasible)
+        costs = predefined_costs(learner, names, outcome)
     return learner.describe(names, x, outcome, costs)
 
 
@@ -50,7 +47,7 @@ def evaluate(learner: Learner, primitives_json: dict, failure: Failure, robot: s
         result = plan(learner, primitives, failure, np.random.default_rng(seed))
         steps = result.plan(names, settings["cpg"]["tau"])
         rows.append({
-            "robot": robot, "strategy": strategy, "broken": failure.name, "level": len(failure.joints),
+            "robot": robot, "strategy": strategy, "broken": failure.name, "level": failures.level(failure.name),
             "run": run, "seed": int(seed.generate_state(1)[0]), "success": result.success,
             "iterations": result.iterations, "tree_size": len(result.tree.states), "plan_length": len(steps),
             "distance": result.distance, "simulations": result.simulations, "cache_hits": result.cache_hits,

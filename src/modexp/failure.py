@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
-from math import comb
 
 import numpy as np
 
@@ -73,8 +72,3 @@ def failure_sets(m: int, levels, sample: int | None = None, seed: int = 0) -> li
 
 def level(text: str) -> int:
     return 0 if text == HEALTHY else text.count("-") + 1
-
-
-def count(m: int, levels) -> int:
-    """B_0 + B_1 + ... for the given levels, B_i = C(m, i)."""
-    return sum(comb(m, i) for i in levels)

@@ -98,7 +98,8 @@ class Learner:
         return out
 
 
-def _predefined_costs(learner: Learner, directions, outcome) -> np.ndarray:
+def predefined_costs(learner: Learner, directions, outcome) -> np.ndarray:
+    """D - d of each rollout towards the virtual goal of its primitive's direction."""
     start = learner.start_pivot()
     goals = np.array([cost.virtual_goal(start, learner.start_heading(), d, learner.settings["primitives"]["virtual_goal"])
                       for d in directions])
@@ -121,14 +122,14 @@ def learn_predefined(learner: Learner, failure: Failure, seed: np.random.SeedSeq
     t0 = time.perf_counter()
     for iteration in range(pso["iterations"]):
         x = np.concatenate([s.ask() for s in swarms])
-        fitness = _predefined_costs(learner, directions, learner.simulate(x, failure))
+        fitness = predefined_costs(learner, directions, learner.simulate(x, failure))
         for k, swarm in enumerate(swarms):
             swarm.tell(-fitness[k * n:(k + 1) * n])
         log.info("iteration %d/%d best D-d: %s", iteration + 1, pso["iterations"],
                  " ".join(f"{name}={-s.best_cost:.3f}" for name, s in zip(names, swarms)))
     best = np.array([s.best for s in swarms])
     outcome = learner.simulate(best, failure)
-    primitives = learner.describe(names, best, outcome, _predefined_costs(learner, names, outcome))
+    primitives = learner.describe(names, best, outcome, predefined_costs(learner, names, outcome))
     return {
         "kind": "predefined",
         "failure": failure.name,

@@ -135,7 +135,7 @@ def plan(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
         if edges[best][0] >= 0 and (near, edges[best][0]) in expanded:
             continue  # the tree already holds this configuration; a copy would add nothing
         state, pivot, _ = results[best]
-        node = tree.add(state, pivot, near, edges[best][0], edges[best][1])
+        tree.add(state, pivot, near, edges[best][0], edges[best][1])
         expanded.add((near, edges[best][0]))
         if np.linalg.norm(pivot - goal) < rrt["d_goal"]:
             return finish(True, iteration)

@@ -55,17 +55,9 @@ class Simulator:
         sensor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, CONTACT_SENSOR)
         self._contact = model.sensor_adr[sensor] if sensor >= 0 else None
         self.joint_qpos = joint_qpos(model, model.nu)
-        self.simulations = 0
-        self.steps = 0
 
     def close(self):
         self.pool.close()
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
 
     def initial_state(self) -> np.ndarray:
         """The model's start pose (the scene's start), at rest, joints at 0."""
@@ -79,8 +71,7 @@ class Simulator:
         """The compiled model with the failure's joints locked at their stuck angles."""
         if failure not in self._failed_models:
             failed = copy.copy(self.model)
-            for joint, angle in zip(failure.joints, failure.angles):
-                failed.eq_active0[joint] = 1
+            for joint, angle in zip(failure.joints, failure.angles):  # switched on through the controls
                 failed.eq_data[joint, :] = 0
                 failed.eq_data[joint, 0] = angle
             self._failed_models[failure] = failed
@@ -106,8 +97,6 @@ class Simulator:
         with np.errstate(all="ignore"):
             state, sensordata = self.pool.rollout(models, self.datas, states, np.concatenate([controls, locks], axis=2),
                                                   control_spec=CONTROL)
-        self.simulations += batch
-        self.steps += batch * nstep
         return self._outcome(states, state, sensordata)
 
     def _outcome(self, start: np.ndarray, state: np.ndarray, sensordata: np.ndarray) -> Outcome:

@@ -1,6 +1,8 @@
 # Stage 3: RRT-MP failure-recovery evaluation, rrt.runs runs per robot, strategy and failure set.
 RUN_SETTINGS = ("seed", "module", "cpg", "primitives", "rrt", "scene")
-RUN_CODE = code("rrt_mp", "evaluation", "cpg", "simulation", "cost", "primitive", "failure")
+RUN_CODE = code("rrt_mp", "evaluation", "cpg", "simulation", "cost", "primitive", "failure", "model", "robot", "io")
+EXECUTE_SETTINGS = ("seed", "module", "cpg", "primitives")
+EXECUTE_CODE = code("evaluation", "cpg", "simulation", "cost", "primitive", "failure", "model", "robot", "io")
 
 
 def strategy_primitives(wildcards):
@@ -43,8 +45,8 @@ rule execute:
     wildcard_constraints:
         strategy="r|a|m",
     params:
-        settings=lambda wildcards: settings(*RUN_SETTINGS),
-        code=RUN_CODE,
+        settings=lambda wildcards: settings(*EXECUTE_SETTINGS),
+        code=EXECUTE_CODE,
     log:
         "results/logs/execute/{robot}/{strategy}/{broken}.log",
     shell:

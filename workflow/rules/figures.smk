@@ -1,7 +1,7 @@
 # Stage 4: s-ratio tables, the paper's figures, and what the report shows.
 FIG11 = config["figures"]["fig11"]
-FIGURE_CODE = code("figures", "schematic")
-EXAMPLES = [(robot, broken) for robot, sets in config["rrt"]["examples"].items() if robot in STUDY for broken in sets]
+FIGURE_CODE = code("figures", "schematic", "robot", "failure", "evaluation", "io")
+EXAMPLES = [(robot, broken) for robot, sets in config["rrt"]["examples"].items() for broken in sets]
 
 
 def caption(name):
@@ -13,7 +13,7 @@ rule tables:
         trials=per_set("results/trials/{robot}/{strategy}/{broken}.csv"),
         details=per_set("results/trials/{robot}/{strategy}/{broken}.json"),
     params:
-        code=code("sratio"),
+        code=code("sratio", "failure", "evaluation", "io"),
     output:
         sratio=report("results/tables/sratio.csv", caption=caption("sratio"), category="Tables"),
         summary=report("results/tables/summary.csv", caption=caption("summary"), category="Tables"),
