@@ -16,7 +16,7 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
-from .robot import FACE_NORMAL, FACE_ROTATION, HINGE_AXIS, Robot, _rot_x
+from .robot import FACE_NORMAL, HINGE_AXIS, Robot
 
 OBSTACLE_BODY = "obstacles"
 CONTACT_SENSOR = "obstacle_contact"
@@ -65,8 +65,7 @@ def _add_module(parent_body, robot: Robot, index: int, settings: dict, pos, quat
               size=[half / 2, half, half], mass=mass / 2, rgba=[0.95, 0.75, 0.2, 1])
     for child in robot.children(index):
         holder = stator if child.face == "back" else rotor
-        local = FACE_ROTATION[child.face] @ _rot_x(child.orientation)
-        _add_module(holder, robot, child.index, settings, FACE_NORMAL[child.face] * size, _quat(local), False)
+        _add_module(holder, robot, child.index, settings, FACE_NORMAL[child.face] * size, _quat(child.rotation()), False)
 
 
 def _add_scene(root, settings: dict) -> None:

@@ -62,6 +62,10 @@ class Module:
     orientation: int
     hinge: str
 
+    def rotation(self) -> np.ndarray:
+        """The module's frame in its parent's frame: the face's, turned by the orientation."""
+        return FACE_ROTATION[self.face] @ _rot_x(self.orientation)
+
 
 @dataclass(frozen=True)
 class Robot:
@@ -88,8 +92,7 @@ class Robot:
             parent = stack.pop()
             pos, rot = out[parent]
             for child in self.children(parent):
-                local = FACE_ROTATION[child.face] @ _rot_x(child.orientation)
-                out[child.index] = (pos + rot @ FACE_NORMAL[child.face], rot @ local)
+                out[child.index] = (pos + rot @ FACE_NORMAL[child.face], rot @ child.rotation())
                 stack.append(child.index)
         return out
 

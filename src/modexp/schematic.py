@@ -42,10 +42,10 @@ def draw(robot: Robot, ax, broken=(), title: str | None = None) -> None:
     ax.set_title(title if title is not None else f"{robot.name} (m = {robot.m})", fontsize=9)
 
 
-def save(robot: Robot, path, broken=()) -> None:
+def save(robot: Robot, path) -> None:
     """The schematic as a PNG; front (+x) points right, the pivot has a thick edge."""
     fig, ax = plt.subplots(figsize=(3.2, 3.2))
-    draw(robot, ax, broken)
+    draw(robot, ax)
     ax.annotate("front", xy=(0.98, 0.03), xycoords="axes fraction", ha="right", fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=120)

@@ -102,8 +102,8 @@ class Simulator:
     def _outcome(self, start: np.ndarray, state: np.ndarray, sensordata: np.ndarray) -> Outcome:
         qpos = slice(1, 1 + self.model.nq)  # the full physics state starts with time
         trajectory = np.concatenate([start[:, None, :], state], axis=1)
-        pos = trajectory[:, :, qpos][:, :, 0:3]
-        quat = trajectory[:, :, qpos][:, :, 3:7]
+        root = trajectory[:, :, qpos]
+        pos, quat = root[:, :, 0:3], root[:, :, 3:7]
         reason = np.full(state.shape[0], FEASIBLE)
         if self._contact is not None:
             reason[(sensordata[:, :, self._contact] > 0).any(axis=1)] = TOUCHED_OBSTACLE

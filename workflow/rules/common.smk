@@ -9,7 +9,7 @@ import modexp
 from snakemake.utils import validate
 
 from modexp import failure
-from modexp.config import ConfigError, check, study_robots
+from modexp.config import ConfigError, check, robot_path, study_robots
 
 validate(config, os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml"))
 if not os.path.isabs(config["robot_dir"]):
@@ -34,7 +34,7 @@ def code(*modules):
 
 
 def robot_file(wildcards):
-    return os.path.join(config["robot_dir"], f"{wildcards.robot}.yaml")
+    return str(robot_path(config, wildcards.robot))
 
 
 def settings(*sections, **parts):

@@ -29,7 +29,7 @@ rule tables:
 
 rule fig07:
     input:
-        [os.path.join(config["robot_dir"], f"{robot}.yaml") for robot in MODELLED],
+        [str(robot_path(config, robot)) for robot in MODELLED],
     output:
         png=report("results/figures/fig07.png", caption=caption("fig07"), category="Figures"),
         pdf="results/figures/fig07.pdf",
@@ -98,7 +98,7 @@ def fig11_inputs(wildcards):
 rule fig11:
     input:
         primitives=fig11_inputs,
-        robots=[os.path.join(config["robot_dir"], f"{robot}.yaml") for robot in FIG11],
+        robots=[str(robot_path(config, robot)) for robot in FIG11],
     output:
         png=report("results/figures/fig11.png", caption=caption("fig11"), category="Figures"),
         pdf="results/figures/fig11.pdf",
