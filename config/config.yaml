@@ -55,15 +55,19 @@ scene:
   start: {x: 0.0, y: 0.0, yaw: 0.0}   # module sizes, degrees
   goal: {x: 16.0, y: 0.0}       # module sizes (1.6 m, the paper's HW task was ~2 m); behind the wall (Fig. 8)
   obstacles:                    # boxes in module sizes: a wall across the direct line to the goal
-    - {x: 10.0, y: 0.0, length: 1.0, width: 6.0, height: 2.0}   # far enough that learning never reaches it
-  bounds: {x: [-4.0, 20.0], y: [-10.0, 10.0]}   # where q_rand is drawn; room around the wall, little beyond
+    - {x: 10.0, y: 0.0, length: 1.0, width: 4.0, height: 2.0}   # far enough that learning never reaches it; calibrated, see below
+  bounds: {x: [0.0, 20.0], y: [-10.0, 10.0]}   # where q_rand is drawn: start to just past the goal, 6 sizes of room beside the wall
 
+# Calibrated so that the healthy Lizard and Quadropod reach the goal in 20/20 runs with strategy r
+# (benchmarks/calibrate_scene.py). A 6-wide wall trapped the Lizard, whose body reaches ~3 sizes
+# past its pivot: 93 % of its runs succeeded, against 99.5 % with this 4-wide wall.
 rrt:
   k_max: 150                    # paper
   d_goal: 1.0                   # paper: 1 module size
   runs: 20                      # paper
-  p_random: 0.3                 # p_r; random CPG settings give the short, varied steps that hit the 1-size goal
-  goal_bias: 0.2                # share of q_rand on the goal; calibrated (0.05-0.3 tried): more traps at the wall, less misses the goal
+  p_random: 0.1                 # p_r; calibrated (0.05-0.5 tried): random CPG settings make short, varied steps, more of them waste iterations
+  goal_bias: 0.2                # share of q_rand on the goal; calibrated (0.1-0.35 tried): more traps the tree at the wall, less misses the goal
+  goal_on_path: true            # the goal counts when the new edge's pivot passes through it (the robot stops there); false: only its end point
   cache: true                   # re-expanding a node with the same primitive is not simulated again
   examples: {quadropod: [2-6]}  # trees saved for Fig. 8 (Quadropod, two broken modules)
 

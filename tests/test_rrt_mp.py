@@ -32,7 +32,7 @@ def test_replayed_plan_reproduces_its_end_pose(quadropod, near_goal):
     failure = Failure.at_start([3])
     result = plan(quadropod, primitives(quadropod), failure, np.random.default_rng(0), near_goal)
     assert result.success and len(result.plan_nodes) > 2
-    steps = result.plan(["a", "b", "c", "d"], near_goal["cpg"]["tau"])
+    steps = result.plan(["a", "b", "c", "d"])
     end = replay(quadropod, steps, failure)
     assert np.allclose(end, result.tree.pivots[result.goal_node], atol=1e-9)
     assert np.allclose(end, steps[-1]["pivot"], atol=1e-4)
@@ -57,7 +57,7 @@ def test_start_inside_the_goal_region_gives_a_one_node_plan(quadropod):
     s["scene"]["goal"] = {"x": float(start[0]) + 0.3, "y": float(start[1])}
     result = plan(quadropod, primitives(quadropod), Failure(), np.random.default_rng(0), s)
     assert result.success and result.iterations == 0 and result.plan_nodes == [0]
-    assert result.simulations == 0 and result.plan(["a"] * 4, 1.0) == []
+    assert result.simulations == 0 and result.plan(["a"] * 4) == []
 
 
 def test_unreachable_goal_fails_after_k_max_iterations(quadropod):
@@ -78,8 +78,8 @@ def test_no_infeasible_expansion_enters_the_tree(quadropod):
     seen = []
     original = quadropod.simulate
 
-    def spy(x, failure, states=None):
-        out = original(x, failure, states)
+    def spy(x, failure, states=None, steps=None):
+        out = original(x, failure, states, steps)
         seen.append(out)
         return out
 
@@ -95,3 +95,19 @@ def test_no_infeasible_expansion_enters_the_tree(quadropod):
     for state in result.tree.states[1:]:
         assert any(np.array_equal(state, f) for f in feasible)
         assert not any(np.array_equal(state, f) for f in infeasible)
+
+
+def test_goal_on_the_path_cuts_the_last_primitive_where_it_enters_the_goal(quadropod):
+    x = primitives(quadropod)[:1]
+    path = quadropod.simulate(x, Failure()).pivot[0, :, :2] / quadropod.size
+    middle = quadropod.nstep // 2
+    assert np.linalg.norm(path[-1] - path[middle]) > 0.6, "the primitive should move on past the goal"
+    s = settings_with(quadropod, k_max=1, goal_bias=1.0, p_random=0.0, d_goal=0.3)
+    s["scene"]["goal"] = {"x": float(path[middle, 0]), "y": float(path[middle, 1])}
+    result = plan(quadropod, x, Failure(), np.random.default_rng(0), s)
+    assert result.success and result.iterations == 1 and result.distance < 0.3
+    (step,) = result.plan(["a"])
+    assert step["tau"] <= middle * quadropod.sim.model.opt.timestep + 1e-12
+    assert np.allclose(replay(quadropod, [step], Failure()), result.tree.pivots[result.goal_node], atol=1e-9)
+    s["rrt"]["goal_on_path"] = False  # the paper's check: only where the primitive ends
+    assert not plan(quadropod, x, Failure(), np.random.default_rng(0), s).success

@@ -45,7 +45,7 @@ def evaluate(learner: Learner, primitives_json: dict, failure: Failure, robot: s
     for run in range(settings["rrt"]["runs"]):
         seed = seed_for(settings["seed"], robot, failure.name, strategy, run)
         result = plan(learner, primitives, failure, np.random.default_rng(seed))
-        steps = result.plan(names, settings["cpg"]["tau"])
+        steps = result.plan(names)
         rows.append({
             "robot": robot, "strategy": strategy, "broken": failure.name, "level": failures.level(failure.name),
             "run": run, "seed": int(seed.generate_state(1)[0]), "success": result.success,

@@ -60,13 +60,14 @@ class Learner:
     def bounds(self):
         return cpg.bounds(self.m, self.settings["cpg"])
 
-    def controls(self, x: np.ndarray) -> np.ndarray:
+    def controls(self, x: np.ndarray, steps: int | None = None) -> np.ndarray:
         limit = float(self.sim.model.jnt_range[:, 1].max())
-        return cpg.control(x, self.nstep, self.sim.model.opt.timestep, limit)
+        return cpg.control(x, self.nstep if steps is None else steps, self.sim.model.opt.timestep, limit)
 
-    def simulate(self, x: np.ndarray, failure: Failure, states=None):
+    def simulate(self, x: np.ndarray, failure: Failure, states=None, steps: int | None = None):
+        """Roll out x^p from `states` (default: the start) for tau, or for `steps` physics steps."""
         states = self.start if states is None else states
-        return self.sim.run(states, self.controls(x), failure)
+        return self.sim.run(states, self.controls(x, steps), failure)
 
     @property
     def _kept(self) -> np.ndarray:

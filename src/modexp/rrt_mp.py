@@ -4,9 +4,15 @@ Each iteration draws q_rand in the scene's bounds (or, with probability goal_bia
 goal), takes the tree node q_near whose pivot is closest to it, applies every primitive
 from q_near for tau in one batch (each replaced, with probability p_r, by random CPG
 settings that the edge then keeps), drops infeasible results and adds the one closest to
-q_rand. It stops when the pivot is within d_goal of the goal, or fails after K_max
-iterations. The metric rho is the planar distance of the pivot, in module sizes: the goal
-is a place on the floor, and the robot's height and joint angles do not matter for it.
+q_rand that the tree does not hold yet. It stops when the pivot is within d_goal of the
+goal, or fails after K_max iterations. The metric rho is the planar distance of the pivot,
+in module sizes: the goal is a place on the floor, and the robot's height and joint angles
+do not matter for it.
+
+With goal_on_path the goal also counts as reached when the new edge's pivot passes through
+the goal region: a robot stops there, so the plan's last primitive is cut at that step.
+Primitives move 3-5 module sizes, and without the cut most failed runs of the healthy
+robots are ones whose steps kept jumping over the 1-size goal region.
 
 Applying a primitive to a node is deterministic, so the result is cached and a node
 expanded again with the same primitive is not simulated again; nor is the same edge added
@@ -34,13 +40,15 @@ class Tree:
     parent: list = field(default_factory=list)
     primitive: list = field(default_factory=list)  # index into the primitives, -1 for a random one
     params: list = field(default_factory=list)  # x^p of the edge into the node
+    duration: list = field(default_factory=list)  # s the edge's primitive runs: tau, less if cut in the goal
 
-    def add(self, state, pivot, parent, primitive, params) -> int:
+    def add(self, state, pivot, parent, primitive, params, duration) -> int:
         self.states.append(state)
         self.pivots.append(np.asarray(pivot, dtype=float))
         self.parent.append(parent)
         self.primitive.append(primitive)
         self.params.append(params)
+        self.duration.append(duration)
         return len(self.states) - 1
 
     def nearest(self, point) -> int:
@@ -72,12 +80,12 @@ class Result:
     def plan_nodes(self) -> list[int]:
         return self.tree.path(self.goal_node)
 
-    def plan(self, names, tau: float) -> list[dict]:
+    def plan(self, names) -> list[dict]:
         """The primitives along the tree path, with their parameters: what a robot replays."""
         steps = []
         for node in self.plan_nodes[1:]:
             k = self.tree.primitive[node]
-            steps.append({"primitive": names[k] if k >= 0 else "random", "tau": tau,
+            steps.append({"primitive": names[k] if k >= 0 else "random", "tau": self.tree.duration[node],
                           "params": np.asarray(self.tree.params[node]).reshape(-1, 4).tolist(),
                           "pivot": self.tree.pivots[node].round(4).tolist()})
         return steps
@@ -88,7 +96,7 @@ def plan(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
     """One RRT-MP run from `start` (default: the scene's start) to the scene's goal."""
     settings = settings or learner.settings
     rrt, scene = settings["rrt"], settings["scene"]
-    size = learner.size
+    size, nstep, dt = learner.size, learner.nstep, learner.sim.model.opt.timestep
     goal = np.array([scene["goal"]["x"], scene["goal"]["y"]])
     low = np.array([scene["bounds"]["x"][0], scene["bounds"]["y"][0]])
     high = np.array([scene["bounds"]["x"][1], scene["bounds"]["y"][1]])
@@ -97,17 +105,25 @@ def plan(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
     cache: dict[tuple[int, int], tuple] = {}
     expanded: set[tuple[int, int]] = set()  # (node, primitive) edges already in the tree
     tree = Tree()
-    tree.add(start, start[1:3] / size, -1, -1, None)
+    tree.add(start, start[1:3] / size, -1, -1, None, 0.0)
     simulations = hits = 0
     t0 = time.perf_counter()
 
-    def finish(success, iterations):
-        node = tree.nearest(goal)
+    def arrival(path) -> int | None:
+        """The physics step at which a pivot path (steps + 1, 2) counts as in the goal, if any."""
+        inside = np.linalg.norm(path - goal, axis=1) < rrt["d_goal"]
+        if not rrt["goal_on_path"]:
+            return nstep if inside[-1] else None
+        steps = np.flatnonzero(inside[1:])
+        return int(steps[0]) + 1 if steps.size else None
+
+    def finish(success, iterations, node=None):
+        node = tree.nearest(goal) if node is None else node
         return Result(success, iterations, tree, node, float(np.linalg.norm(tree.pivots[node] - goal)),
                       simulations, hits, time.perf_counter() - t0)
 
     if np.linalg.norm(tree.pivots[0] - goal) < rrt["d_goal"]:
-        return finish(True, 0)
+        return finish(True, 0, 0)
     for iteration in range(1, rrt["k_max"] + 1):
         q_rand = goal if rng.random() < rrt["goal_bias"] else rng.uniform(low, high)
         near = tree.nearest(q_rand)
@@ -116,36 +132,42 @@ def plan(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
         random_x = cpg.random(rng, len(primitives), lo, hi)
         edges = [(-1, random_x[k]) if random_edge[k] else (k, primitives[k]) for k in range(len(primitives))]
         todo = [j for j, (k, _) in enumerate(edges) if k < 0 or not rrt["cache"] or (near, k) not in cache]
-        results: dict[int, tuple] = {}
+        results: dict[int, tuple] = {}  # edge -> (end state, end pivot, feasible, arrival step)
         if todo:
             outcome = learner.simulate(np.array([edges[j][1] for j in todo]), failure, tree.states[near])
             simulations += len(todo)
             for row, j in enumerate(todo):
-                results[j] = (outcome.end_state[row], outcome.pivot[row, -1, :2] / size, bool(outcome.feasible[row]))
+                path = outcome.pivot[row, :, :2] / size
+                results[j] = (outcome.end_state[row], path[-1], bool(outcome.feasible[row]), arrival(path))
                 if edges[j][0] >= 0 and rrt["cache"]:
                     cache[(near, edges[j][0])] = results[j]
         for j, (k, _) in enumerate(edges):
             if j not in results:
                 results[j] = cache[(near, k)]
                 hits += 1
-        feasible = [j for j in range(len(edges)) if results[j][2]]
+        # q_new is the closest new configuration: one the tree holds already would add nothing
+        feasible = [j for j in range(len(edges)) if results[j][2]
+                    and not (edges[j][0] >= 0 and (near, edges[j][0]) in expanded)]
         if not feasible:
             continue
         best = min(feasible, key=lambda j: np.linalg.norm(results[j][1] - q_rand))
-        if edges[best][0] >= 0 and (near, edges[best][0]) in expanded:
-            continue  # the tree already holds this configuration; a copy would add nothing
-        state, pivot, _ = results[best]
-        tree.add(state, pivot, near, edges[best][0], edges[best][1])
+        state, pivot, _, arrived = results[best]
+        if arrived is not None and arrived < nstep:  # the robot stops where it enters the goal region
+            cut = learner.simulate(edges[best][1][None], failure, tree.states[near], steps=arrived)
+            simulations += 1
+            state, pivot = cut.end_state[0], cut.pivot[0, -1, :2] / size
+        node = tree.add(state, pivot, near, edges[best][0], edges[best][1], (arrived or nstep) * dt)
         expanded.add((near, edges[best][0]))
-        if np.linalg.norm(pivot - goal) < rrt["d_goal"]:
-            return finish(True, iteration)
+        if arrived is not None:
+            return finish(True, iteration, node)
     return finish(False, rrt["k_max"])
 
 
 def replay(learner: Learner, steps: list[dict], failure: Failure, start: np.ndarray | None = None) -> np.ndarray:
     """Run a saved plan from the start, primitive after primitive; returns the final pivot (x, y)."""
     state = learner.start if start is None else start
+    dt = learner.sim.model.opt.timestep
     for step in steps:
-        outcome = learner.simulate(np.ravel(step["params"])[None], failure, state)
+        outcome = learner.simulate(np.ravel(step["params"])[None], failure, state, steps=int(round(step["tau"] / dt)))
         state = outcome.end_state[0]
     return state[1:3] / learner.size

@@ -152,6 +152,7 @@ properties:
       runs: {type: integer, minimum: 1, default: 20}
       p_random: {type: number, minimum: 0, maximum: 1, default: 0.3}
       goal_bias: {type: number, minimum: 0, maximum: 1, default: 0.2}
+      goal_on_path: {type: boolean, default: true}
       cache: {type: boolean, default: true}
       examples:
         type: object
