@@ -1,32 +1,16 @@
-import copy
 from pathlib import Path
 
 import pytest
-import yaml
-from snakemake.utils import validate
+
+from modexp.config import SCHEMA as SCHEMA_PATH, load
 
 ROOT = Path(__file__).resolve().parents[1]
-SCHEMA = ROOT / "workflow/schemas/config.schema.yaml"
+SCHEMA = ROOT / SCHEMA_PATH
 
 
-def deep_merge(base: dict, over: dict) -> dict:
-    out = copy.deepcopy(base)
-    for key, value in over.items():
-        if isinstance(value, dict) and isinstance(out.get(key), dict):
-            out[key] = deep_merge(out[key], value)
-        else:
-            out[key] = copy.deepcopy(value)
-    return out
-
-
-def load_config(*overlays: str) -> dict:
+def load_config(*overlays) -> dict:
     """config/config.yaml with overlays merged as Snakemake merges --configfile, validated."""
-    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
-    for name in overlays:
-        config = deep_merge(config, yaml.safe_load((ROOT / "config" / name).read_text()))
-    validate(config, str(SCHEMA))
-    config["robot_dir"] = str(ROOT / config["robot_dir"])
-    return config
+    return load(ROOT, *overlays)
 
 
 @pytest.fixture(scope="session")

@@ -8,11 +8,17 @@ named for the figures exist.
 
 from __future__ import annotations
 
+import copy
 from pathlib import Path
+
+import yaml
 
 from . import failure
 from .cpg import PARAMETERS
 from .robot import Robot, RobotError, load_robot
+
+
+SCHEMA = "workflow/schemas/config.schema.yaml"  # relative to the workflow's root
 
 
 class ConfigError(ValueError):
@@ -59,3 +65,29 @@ def check(config: dict) -> dict[str, Robot]:
                 except ValueError as err:
                     raise ConfigError(f"{key}.{name}: {err}") from None
     return robots
+
+
+def merge(base: dict, over: dict) -> dict:
+    """`over` laid on `base` key by key, as Snakemake merges a --configfile onto the config."""
+    out = copy.deepcopy(base)
+    for key, value in over.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = merge(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def load(root: Path, *overlays) -> dict:
+    """The workflow's config outside Snakemake (tests, scripts): root's config/config.yaml with
+    overlays (YAML paths relative to root/config, or dicts) merged, validated and checked."""
+    from snakemake.utils import validate
+
+    root = Path(root)
+    config = yaml.safe_load((root / "config/config.yaml").read_text())
+    for over in overlays:
+        config = merge(config, over if isinstance(over, dict) else yaml.safe_load((root / "config" / over).read_text()))
+    validate(config, str(root / SCHEMA))
+    config["robot_dir"] = str(root / config["robot_dir"])
+    check(config)
+    return config

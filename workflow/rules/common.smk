@@ -9,9 +9,9 @@ import modexp
 from snakemake.utils import validate
 
 from modexp import failure
-from modexp.config import ConfigError, check, robot_path, study_robots
+from modexp.config import SCHEMA, ConfigError, check, robot_path, study_robots
 
-validate(config, os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml"))
+validate(config, os.path.join(workflow.basedir, SCHEMA))
 if not os.path.isabs(config["robot_dir"]):
     config["robot_dir"] = os.path.join(workflow.basedir, config["robot_dir"])
 try:

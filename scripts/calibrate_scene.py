@@ -1,0 +1,84 @@
+"""Calibrate the scene and planner: the healthy robots' s-ratio with strategy r for a variant.
+
+The study's calibration target (issue 4, the paper's Fig. 10 at zero failures) is that the
+healthy Lizard and Quadropod reach the goal in 20 of 20 runs with their predefined primitives.
+This runs exactly the evaluate stage for that case, with already learned primitives
+(results/primitives/{robot}/predefined.json by default) and a config variant given as JSON, so a
+variant takes a minute instead of a relearning. The wall is out of the primitives' reach during
+learning, so moving it or the goal leaves the learned primitives as they are.
+
+    .venv/bin/python scripts/calibrate_scene.py lizard quadropod \\
+        --set '{"scene": {"obstacles": [{"x": 10, "y": 0, "length": 1, "width": 6, "height": 2}]}}' \\
+        --seed 11 --runs 100
+
+--seed other than the study's estimates the per-run success rate on fresh runs, not just on
+the 20 the study will draw.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+from pathlib import Path
+
+from joblib import Parallel, delayed
+from snakemake.exceptions import WorkflowError
+
+from modexp.config import ConfigError, load, robot_path
+from modexp.evaluation import evaluate
+from modexp.failure import Failure
+from modexp.io import read_json
+from modexp.model import model_xml
+from modexp.primitive import Learner
+from modexp.robot import load_robot
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def healthy_runs(config: dict, robot: str, primitives: Path):
+    """The evaluate stage's trial table for the healthy robot with strategy r."""
+    with tempfile.TemporaryDirectory() as tmp:
+        model = Path(tmp) / f"{robot}.xml"
+        model.write_text(model_xml(load_robot(robot_path(config, robot)), config))
+        learner = Learner.open(model, config)
+        try:
+            return evaluate(learner, read_json(primitives), Failure(), robot, "r")[0]
+        finally:
+            learner.sim.close()
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("robots", nargs="+")
+    p.add_argument("--configfile", action="append", default=[], help="overlay in config/, e.g. quick.yaml")
+    p.add_argument("--set", default="{}", help="config variant as JSON, merged last")
+    p.add_argument("--seed", type=int, help="study seed (default: the config's)")
+    p.add_argument("--runs", type=int, help="planner runs per robot (default: rrt.runs)")
+    p.add_argument("--primitives", default="results/primitives", help="folder of {robot}/predefined.json")
+    args = p.parse_args(argv)
+    try:
+        variant = json.loads(args.set)
+        if args.seed is not None:
+            variant["seed"] = args.seed
+        if args.runs is not None:
+            variant.setdefault("rrt", {})["runs"] = args.runs
+        config = load(ROOT, *args.configfile, variant)
+    except (json.JSONDecodeError, ConfigError, WorkflowError, OSError) as err:
+        sys.exit("calibrate_scene: " + " ".join(str(err).splitlines()[:2]))
+    files = {robot: ROOT / args.primitives / robot / "predefined.json" for robot in args.robots}
+    missing = [str(f) for f in files.values() if not f.exists()]
+    if missing:
+        sys.exit(f"calibrate_scene: no primitives at {', '.join(missing)}; run the learn stage first")
+    tables = Parallel(n_jobs=len(files))(delayed(healthy_runs)(config, r, f) for r, f in files.items())
+    print(f"variant {json.dumps(variant)}")
+    for robot, t in zip(files, tables):
+        missed = t.loc[~t.success, "distance"].round(2).tolist()
+        print(f"{robot:10s} {t.success.sum()}/{len(t)} reached  iterations {t.iterations.mean():.1f}"
+              f"  planning {t.wall_time.mean():.2f} s/run  missed by {missed}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
