@@ -55,12 +55,13 @@ scene:
   start: {x: 0.0, y: 0.0, yaw: 0.0}   # module sizes, degrees
   goal: {x: 16.0, y: 0.0}       # module sizes (1.6 m, the paper's HW task was ~2 m); behind the wall (Fig. 8)
   obstacles:                    # boxes in module sizes: a wall across the direct line to the goal
-    - {x: 10.0, y: 0.0, length: 1.0, width: 4.0, height: 2.0}   # far enough that learning never reaches it; calibrated, see below
-  bounds: {x: [0.0, 20.0], y: [-10.0, 10.0]}   # where q_rand is drawn: start to just past the goal, 6 sizes of room beside the wall
+    - {x: 10.0, y: 0.0, length: 1.0, width: 6.0, height: 2.0}   # far enough that learning never reaches it
+  bounds: {x: [0.0, 20.0], y: [-10.0, 10.0]}   # where q_rand is drawn: start to just past the goal, room beside the wall; calibrated, see below
 
-# Calibrated so that the healthy Lizard and Quadropod reach the goal in 20/20 runs with strategy r
-# (benchmarks/calibrate_scene.py). A 6-wide wall trapped the Lizard, whose body reaches ~3 sizes
-# past its pivot: 93 % of its runs succeeded, against 99.5 % with this 4-wide wall.
+# Calibrated (scripts/calibrate_scene.py, docs/REPRODUCTION.md) so that the healthy Lizard and
+# Quadropod reach the goal in 20/20 runs with strategy r: with these bounds, p_random and
+# goal_on_path, 180/180 (Lizard) and 178/180 (Quadropod) runs over three seeds. With x from -4,
+# a sixth of q_rand fell behind the start and grew the tree away from the goal.
 rrt:
   k_max: 150                    # paper
   d_goal: 1.0                   # paper: 1 module size
