@@ -51,6 +51,23 @@ def test_report_holds_every_figure(smoke_study):
         assert name in html
 
 
+def test_calibration_script_runs_what_the_evaluate_stage_ran(smoke_study):
+    """The healthy robot with strategy r, same config and seeds: the same runs as the study's."""
+    run = subprocess.run([sys.executable, str(ROOT / "scripts/calibrate_scene.py"), "quadropod", "--configfile",
+                          "smoke.yaml", "--primitives", str(smoke_study / "results/primitives")],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 0, run.stderr[-3000:]
+    trials = pd.read_csv(smoke_study / "results/trials/quadropod/r/none.csv")
+    line = run.stdout.splitlines()[-1]
+    assert f"{trials.success.sum()}/{len(trials)} reached  iterations {trials.iterations.mean():.1f}" in line
+
+
+def test_calibration_script_refuses_an_unknown_key_in_one_line():
+    run = subprocess.run([sys.executable, str(ROOT / "scripts/calibrate_scene.py"), "quadropod", "--set",
+                          '{"rrt": {"along": 1}}'], capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 1 and "'along' was unexpected" in run.stderr and "Traceback" not in run.stderr
+
+
 def test_nothing_is_left_to_do_and_a_rerun_is_a_no_op(smoke_study):
     run = snakemake(smoke_study, "-n")
     assert run.returncode == 0 and "Nothing to be done" in run.stdout + run.stderr
