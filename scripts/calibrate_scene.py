@@ -12,7 +12,9 @@ learning, so moving it or the goal leaves the learned primitives as they are.
         --seed 11 --runs 100
 
 --seed other than the study's estimates the per-run success rate on fresh runs, not just on
-the 20 the study will draw.
+the 20 the study will draw. A variant may change only the planner (rrt, scene, seed): anything
+else would need the primitives learned anew, which is the workflow's job. --configfile must name
+the overlays the primitives were learned with (e.g. quick.yaml; smoke.yaml learns other ones).
 """
 
 from __future__ import annotations
@@ -35,16 +37,17 @@ from modexp.primitive import Learner
 from modexp.robot import load_robot
 
 ROOT = Path(__file__).resolve().parents[1]
+PLANNER = ("rrt", "scene", "seed")  # what a variant may change without relearning the primitives
 
 
-def healthy_runs(config: dict, robot: str, primitives: Path):
+def healthy_runs(config: dict, robot: str, primitives: dict):
     """The evaluate stage's trial table for the healthy robot with strategy r."""
     with tempfile.TemporaryDirectory() as tmp:
         model = Path(tmp) / f"{robot}.xml"
         model.write_text(model_xml(load_robot(robot_path(config, robot)), config))
         learner = Learner.open(model, config)
         try:
-            return evaluate(learner, read_json(primitives), Failure(), robot, "r")[0]
+            return evaluate(learner, primitives, Failure(), robot, "r")[0]
         finally:
             learner.sim.close()
 
@@ -60,20 +63,25 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     try:
         variant = json.loads(args.set)
+        if not isinstance(variant, dict):
+            raise ConfigError("--set must be a JSON object of config sections")
+        other = sorted(set(variant) - set(PLANNER))
+        if other:
+            raise ConfigError(f"--set changes {other}; a variant may change only {list(PLANNER)} (the rest needs relearning)")
         if args.seed is not None:
             variant["seed"] = args.seed
         if args.runs is not None:
-            variant.setdefault("rrt", {})["runs"] = args.runs
+            variant["rrt"] = dict(variant.get("rrt") or {}, runs=args.runs)
         config = load(ROOT, *args.configfile, variant)
-    except (json.JSONDecodeError, ConfigError, WorkflowError, OSError) as err:
+        primitives = {robot: read_json(ROOT / args.primitives / robot / "predefined.json") for robot in args.robots}
+        for robot, made in primitives.items():
+            if made.get("robot") != robot or made.get("kind") != "predefined" or made.get("failure") != "none":
+                raise ConfigError(f"{robot}: {args.primitives}/{robot}/predefined.json holds no healthy predefined primitives of {robot}")
+    except (json.JSONDecodeError, ConfigError, WorkflowError, OSError, TypeError) as err:
         sys.exit("calibrate_scene: " + " ".join(str(err).splitlines()[:2]))
-    files = {robot: ROOT / args.primitives / robot / "predefined.json" for robot in args.robots}
-    missing = [str(f) for f in files.values() if not f.exists()]
-    if missing:
-        sys.exit(f"calibrate_scene: no primitives at {', '.join(missing)}; run the learn stage first")
-    tables = Parallel(n_jobs=len(files))(delayed(healthy_runs)(config, r, f) for r, f in files.items())
+    tables = Parallel(n_jobs=len(primitives))(delayed(healthy_runs)(config, r, p) for r, p in primitives.items())
     print(f"variant {json.dumps(variant)}")
-    for robot, t in zip(files, tables):
+    for robot, t in zip(primitives, tables):
         missed = t.loc[~t.success, "distance"].round(2).tolist()
         print(f"{robot:10s} {t.success.sum()}/{len(t)} reached  iterations {t.iterations.mean():.1f}"
               f"  planning {t.wall_time.mean():.2f} s/run  missed by {missed}")

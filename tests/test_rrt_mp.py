@@ -106,8 +106,11 @@ def test_goal_on_the_path_cuts_the_last_primitive_where_it_enters_the_goal(quadr
     s["scene"]["goal"] = {"x": float(path[middle, 0]), "y": float(path[middle, 1])}
     result = plan(quadropod, x, Failure(), np.random.default_rng(0), s)
     assert result.success and result.iterations == 1 and result.distance < 0.3
+    entry = int(np.flatnonzero(np.linalg.norm(path - path[middle], axis=1) < 0.3)[0])  # first step inside
+    assert 0 < entry <= middle
     (step,) = result.plan(["a"])
-    assert step["tau"] <= middle * quadropod.sim.model.opt.timestep + 1e-12
+    assert step["tau"] == pytest.approx(entry * quadropod.sim.model.opt.timestep)
+    assert np.array_equal(result.tree.pivots[result.goal_node], path[entry])
     assert np.allclose(replay(quadropod, [step], Failure()), result.tree.pivots[result.goal_node], atol=1e-9)
     s["rrt"]["goal_on_path"] = False  # the paper's check: only where the primitive ends
     assert not plan(quadropod, x, Failure(), np.random.default_rng(0), s).success

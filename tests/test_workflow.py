@@ -60,12 +60,22 @@ def test_calibration_script_runs_what_the_evaluate_stage_ran(smoke_study):
     trials = pd.read_csv(smoke_study / "results/trials/quadropod/r/none.csv")
     line = run.stdout.splitlines()[-1]
     assert f"{trials.success.sum()}/{len(trials)} reached  iterations {trials.iterations.mean():.1f}" in line
+    assert f"missed by {trials.distance[~trials.success].round(2).tolist()}" in line  # the runs' own end points
 
 
-def test_calibration_script_refuses_an_unknown_key_in_one_line():
-    run = subprocess.run([sys.executable, str(ROOT / "scripts/calibrate_scene.py"), "quadropod", "--set",
-                          '{"rrt": {"along": 1}}'], capture_output=True, text=True, cwd=ROOT)
-    assert run.returncode == 1 and "'along' was unexpected" in run.stderr and "Traceback" not in run.stderr
+@pytest.mark.parametrize("args,message", [
+    (["--set", '{"rrt": {"along": 1}}'], "'along' was unexpected"),
+    (["--set", '{"rrt": '], "Expecting value"),
+    (["--set", "[1]"], "JSON object"),
+    (["--set", '{"pso": {"particles": 3}}'], "['pso']"),
+    (["--configfile", "nonesuch.yaml"], "nonesuch.yaml"),
+    (["--primitives", "nowhere"], "nowhere"),
+])
+def test_calibration_script_refuses_bad_input_in_one_line(args, message):
+    run = subprocess.run([sys.executable, str(ROOT / "scripts/calibrate_scene.py"), "quadropod", *args],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 1 and message in run.stderr and "Traceback" not in run.stderr
+    assert len(run.stderr.strip().splitlines()) == 1
 
 
 def test_nothing_is_left_to_do_and_a_rerun_is_a_no_op(smoke_study):

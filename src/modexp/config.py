@@ -86,7 +86,15 @@ def load(root: Path, *overlays) -> dict:
     root = Path(root)
     config = yaml.safe_load((root / "config/config.yaml").read_text())
     for over in overlays:
-        config = merge(config, over if isinstance(over, dict) else yaml.safe_load((root / "config" / over).read_text()))
+        if not isinstance(over, dict):
+            path = root / "config" / over
+            try:
+                over = yaml.safe_load(path.read_text()) or {}
+            except (OSError, yaml.YAMLError) as err:
+                raise ConfigError(f"{path}: {err}") from None
+            if not isinstance(over, dict):
+                raise ConfigError(f"{path}: a config file holds a mapping of sections")
+        config = merge(config, over)
     validate(config, str(root / SCHEMA))
     config["robot_dir"] = str(root / config["robot_dir"])
     check(config)

@@ -12,11 +12,13 @@ do not matter for it.
 With goal_on_path the goal also counts as reached when the new edge's pivot passes through
 the goal region: a robot stops there, so the plan's last primitive is cut at that step.
 Primitives move 3-5 module sizes, and without the cut most failed runs of the healthy
-robots are ones whose steps kept jumping over the 1-size goal region.
+robots are ones whose steps kept jumping over the 1-size goal region. The whole primitive
+must still be feasible, as for every other edge.
 
 Applying a primitive to a node is deterministic, so the result is cached and a node
 expanded again with the same primitive is not simulated again; nor is the same edge added
-to the tree twice (the iteration still counts towards K_max).
+to the tree twice: an iteration whose feasible results are all in the tree already adds
+nothing (and still counts towards K_max).
 """
 
 from __future__ import annotations
@@ -81,7 +83,9 @@ class Result:
         return self.tree.path(self.goal_node)
 
     def plan(self, names) -> list[dict]:
-        """The primitives along the tree path, with their parameters: what a robot replays."""
+        """The primitives along the tree path, with their parameters: what a robot replays.
+
+        Each step runs for its tau; the last one's is shorter when it was cut in the goal."""
         steps = []
         for node in self.plan_nodes[1:]:
             k = self.tree.primitive[node]

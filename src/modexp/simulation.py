@@ -31,7 +31,7 @@ REASONS = {FEASIBLE: "feasible", TURNED_OVER: "turned over", TOUCHED_OBSTACLE: "
 class Outcome:
     """What the costs and the planner need from a batch of rollouts."""
 
-    end_state: np.ndarray  # (batch, nstate) full physics state after tau
+    end_state: np.ndarray  # (batch, nstate) full physics state at the end of the controls
     pivot: np.ndarray  # (batch, steps + 1, 3) pivot position, start included
     heading: np.ndarray  # (batch,) pivot yaw at the end, rad
     joints: np.ndarray  # (batch, steps + 1, m) joint angles in module order, rad

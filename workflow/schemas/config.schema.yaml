@@ -150,7 +150,7 @@ properties:
       k_max: {type: integer, minimum: 1, default: 150}
       d_goal: {type: number, exclusiveMinimum: 0, default: 1.0}
       runs: {type: integer, minimum: 1, default: 20}
-      p_random: {type: number, minimum: 0, maximum: 1, default: 0.3}
+      p_random: {type: number, minimum: 0, maximum: 1, default: 0.1}
       goal_bias: {type: number, minimum: 0, maximum: 1, default: 0.2}
       goal_on_path: {type: boolean, default: true}
       cache: {type: boolean, default: true}
