@@ -18,7 +18,7 @@ install: $(BIN)/.installed
 study: install          ## the paper's full study (config/config.yaml)
 	$(BIN)/snakemake --cores $(CORES)
 
-quick: install          ## the quick study, about an hour on 2 cores
+quick: install          ## the quick study, about 35 minutes on 2 cores
 	$(BIN)/snakemake --cores $(CORES) --configfile config/quick.yaml
 
 smoke: install          ## every stage on a tiny budget, a few minutes

@@ -1,15 +1,12 @@
 # Config validation and the helpers the rules share.
-import hashlib
 import json
 import sys
-from pathlib import Path
-
-import modexp
 
 from snakemake.utils import validate
 
 from modexp import failure
 from modexp.config import SCHEMA, ConfigError, check, robot_path, study_robots
+from modexp.provenance import code_hash
 
 validate(config, os.path.join(workflow.basedir, SCHEMA))
 if not os.path.isabs(config["robot_dir"]):
@@ -22,15 +19,6 @@ except ConfigError as err:
 PY = sys.executable  # the interpreter that runs Snakemake has modexp installed
 STUDY = config["robots"]
 MODELLED = study_robots(config)
-
-
-def code(*modules):
-    """A hash of the package modules a stage runs (a rule's params): Snakemake reruns a stage
-    whose code changed, not only one whose config changed."""
-    digest = hashlib.sha256()
-    for name in ("cli",) + modules:
-        digest.update(Path(modexp.__file__).with_name(f"{name}.py").read_bytes())
-    return digest.hexdigest()[:16]
 
 
 def robot_file(wildcards):

@@ -1,8 +1,8 @@
 # Stage 3: RRT-MP failure-recovery evaluation, rrt.runs runs per robot, strategy and failure set.
 RUN_SETTINGS = ("seed", "module", "cpg", "primitives", "rrt", "scene")
-RUN_CODE = code("rrt_mp", "evaluation", "cpg", "simulation", "cost", "primitive", "failure", "model", "robot", "io")
+RUN_CODE = code_hash("rrt_mp", "evaluation", "cpg", "simulation", "cost", "primitive", "failure", "model", "robot", "io")
 EXECUTE_SETTINGS = ("seed", "module", "cpg", "primitives")
-EXECUTE_CODE = code("evaluation", "cpg", "simulation", "cost", "primitive", "failure", "model", "robot", "io")
+EXECUTE_CODE = code_hash("evaluation", "cpg", "simulation", "cost", "primitive", "failure", "model", "robot", "io")
 
 
 def strategy_primitives(wildcards):
