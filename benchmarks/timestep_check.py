@@ -10,18 +10,16 @@ from __future__ import annotations
 import argparse
 import copy
 import json
-import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests"))
+from modexp.config import load, robot_path
+from modexp.failure import Failure
+from modexp.primitive import Learner, parameters
+from modexp.robot import load_robot
 
-from conftest import build_learner, load_config  # noqa: E402
-from modexp.failure import Failure  # noqa: E402
-from modexp.primitive import parameters  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def main() -> None:
@@ -30,7 +28,7 @@ def main() -> None:
     ap.add_argument("--config", nargs="*", default=[], help="overlays of config/config.yaml")
     ap.add_argument("--robots", nargs="*", default=["lizard", "quadropod"])
     args = ap.parse_args()
-    config = load_config(*args.config)
+    config = load(ROOT, *args.config)
     for robot in args.robots:
         primitives = json.loads((Path(args.results) / f"primitives/{robot}/predefined.json").read_text())
         x = parameters(primitives)
@@ -38,11 +36,10 @@ def main() -> None:
         for dt in (config["physics"]["timestep"], config["physics"]["timestep"] / 2):
             c = copy.deepcopy(config)
             c["physics"]["timestep"] = dt
-            with tempfile.TemporaryDirectory() as tmp:
-                learner = build_learner(c, robot, Path(tmp))
-                out = learner.simulate(x, Failure())
-                ends.append(out.pivot[:, -1, :2] / learner.size)
-                learner.sim.close()
+            learner = Learner.build(load_robot(robot_path(c, robot)), c)
+            out = learner.simulate(x, Failure())
+            ends.append(out.pivot[:, -1, :2] / learner.size)
+            learner.sim.close()
         gap = np.linalg.norm(ends[0] - ends[1], axis=1)
         for p, g in zip(primitives["primitives"], gap):
             print(f"{robot:10s} {p['name']:8s} D-d at dt {p['cost']:6.2f}  end points dt vs dt/2: {g:.3f} module sizes")

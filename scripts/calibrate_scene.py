@@ -22,7 +22,6 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-import tempfile
 from pathlib import Path
 
 from joblib import Parallel, delayed
@@ -32,7 +31,6 @@ from modexp.config import ConfigError, load, robot_path
 from modexp.evaluation import evaluate
 from modexp.failure import Failure
 from modexp.io import read_json
-from modexp.model import model_xml
 from modexp.primitive import Learner
 from modexp.robot import load_robot
 
@@ -42,14 +40,11 @@ PLANNER = ("rrt", "scene", "seed")  # what a variant may change without relearni
 
 def healthy_runs(config: dict, robot: str, primitives: dict):
     """The evaluate stage's trial table for the healthy robot with strategy r."""
-    with tempfile.TemporaryDirectory() as tmp:
-        model = Path(tmp) / f"{robot}.xml"
-        model.write_text(model_xml(load_robot(robot_path(config, robot)), config))
-        learner = Learner.open(model, config)
-        try:
-            return evaluate(learner, primitives, Failure(), robot, "r")[0]
-        finally:
-            learner.sim.close()
+    learner = Learner.build(load_robot(robot_path(config, robot)), config)
+    try:
+        return evaluate(learner, primitives, Failure(), robot, "r")[0]
+    finally:
+        learner.sim.close()
 
 
 def main(argv=None) -> int:

@@ -2,7 +2,9 @@ from pathlib import Path
 
 import pytest
 
-from modexp.config import SCHEMA as SCHEMA_PATH, load
+from modexp.config import SCHEMA as SCHEMA_PATH, load, robot_path
+from modexp.primitive import Learner
+from modexp.robot import load_robot
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = ROOT / SCHEMA_PATH
@@ -23,26 +25,20 @@ def smoke_config():
     return load_config("smoke.yaml")
 
 
-def build_learner(config: dict, robot: str, tmp_dir: Path, threads: int = 1):
-    from modexp.model import model_xml
-    from modexp.primitive import Learner
-    from modexp.robot import load_robot
-
-    path = Path(tmp_dir) / f"{robot}.xml"
-    path.write_text(model_xml(load_robot(ROOT / "config/robots" / f"{robot}.yaml"), config))
-    return Learner.open(path, config, threads)
+def build_learner(config: dict, robot: str, threads: int = 1):
+    return Learner.build(load_robot(robot_path(config, robot)), config, threads)
 
 
 @pytest.fixture(scope="session")
-def lizard(smoke_config, tmp_path_factory):
+def lizard(smoke_config):
     """The Lizard's joints are not in MuJoCo's depth-first order: catches qpos mix-ups."""
-    learner = build_learner(smoke_config, "lizard", tmp_path_factory.mktemp("models"))
+    learner = build_learner(smoke_config, "lizard")
     yield learner
     learner.sim.close()
 
 
 @pytest.fixture(scope="session")
-def quadropod(smoke_config, tmp_path_factory):
-    learner = build_learner(smoke_config, "quadropod", tmp_path_factory.mktemp("models"))
+def quadropod(smoke_config):
+    learner = build_learner(smoke_config, "quadropod")
     yield learner
     learner.sim.close()

@@ -2,9 +2,17 @@ import numpy as np
 import pytest
 
 from modexp import cost
-from modexp.pso import minimise
+from modexp.pso import PSO
 
-PSO = {"particles": 20, "iterations": 100, "inertia": 0.7298, "phi1": 1.49618, "phi2": 1.49618, "vmax": 0.2}
+SETTINGS = {"particles": 20, "iterations": 100, "inertia": 0.7298, "phi1": 1.49618, "phi2": 1.49618, "vmax": 0.2}
+
+
+def minimise(objective, lo, hi, settings, rng, start=None):
+    """PSO on a batch objective f(X: (n, dim)) -> (n,), driven by ask/tell as the stages do."""
+    swarm = PSO(lo, hi, settings, rng, start)
+    for _ in range(settings["iterations"]):
+        swarm.tell(objective(swarm.ask()))
+    return swarm
 
 
 def test_unit_square_has_hull_area_one():
@@ -50,7 +58,7 @@ def rastrigin(x):
 ])
 def test_pso_finds_known_optima(f, dim, optimum, tol):
     lo, hi = np.full(dim, -5.12), np.full(dim, 5.12)
-    settings = dict(PSO, iterations=300 if f is not sphere else 200)
+    settings = dict(SETTINGS, iterations=300 if f is not sphere else 200)
     seen = []
 
     def recorded(x):
@@ -70,8 +78,8 @@ def test_pso_finds_known_optima(f, dim, optimum, tol):
 def test_pso_stays_in_bounds_and_is_seeded():
     lo, hi = np.zeros(3), np.ones(3)
     f = lambda x: -x.sum(axis=1)  # optimum on the upper wall  # noqa: E731
-    a = minimise(f, lo, hi, PSO, np.random.default_rng(1))
-    b = minimise(f, lo, hi, PSO, np.random.default_rng(1))
+    a = minimise(f, lo, hi, SETTINGS, np.random.default_rng(1))
+    b = minimise(f, lo, hi, SETTINGS, np.random.default_rng(1))
     assert np.array_equal(a.best, b.best)
     assert (a.x >= lo).all() and (a.x <= hi).all()
     assert np.allclose(a.best, hi, atol=1e-6)
@@ -80,5 +88,5 @@ def test_pso_stays_in_bounds_and_is_seeded():
 def test_infeasible_particles_never_become_best():
     lo, hi = np.full(2, -1.0), np.full(2, 1.0)
     f = lambda x: np.where(x[:, 0] > 0, np.inf, (x ** 2).sum(axis=1))  # noqa: E731
-    swarm = minimise(f, lo, hi, PSO, np.random.default_rng(2))
+    swarm = minimise(f, lo, hi, SETTINGS, np.random.default_rng(2))
     assert swarm.best[0] <= 0 and np.isfinite(swarm.best_cost)

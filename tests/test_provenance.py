@@ -26,3 +26,9 @@ def test_code_edits_change_the_hash():
 def test_stages_hash_the_modules_they_run():
     assert code_hash("rrt_mp") != code_hash("pso")
     assert code_hash("rrt_mp", "pso") == code_hash("rrt_mp", "pso")
+
+
+def test_a_stage_hash_follows_the_modules_its_entry_point_imports():
+    # evaluation imports rrt_mp, which imports primitive: naming the entry point is enough
+    assert code_hash("evaluation") == code_hash("evaluation", "rrt_mp", "primitive", "simulation")
+    assert code_hash("evaluation") != code_hash("primitive")

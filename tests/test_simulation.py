@@ -41,9 +41,9 @@ def test_one_batch_mixes_failure_sets(quadropod):
     assert np.array_equal(mixed.end_state[1], alone[1].end_state[0])
 
 
-def test_rollouts_are_bit_identical_at_one_and_two_threads(smoke_config, tmp_path):
-    one = build_learner(smoke_config, "quadropod", tmp_path, threads=1)
-    two = build_learner(smoke_config, "quadropod", tmp_path, threads=2)
+def test_rollouts_are_bit_identical_at_one_and_two_threads(smoke_config):
+    one = build_learner(smoke_config, "quadropod", threads=1)
+    two = build_learner(smoke_config, "quadropod", threads=2)
     x = random_x(one, 16, seed=3)
     failures = [Failure.at_start([k % 9]) for k in range(16)]
     a = one.sim.run(one.start, one.controls(x), failures)

@@ -1,14 +1,14 @@
 import pandas as pd
 import pytest
 
-from modexp import sratio
+from modexp import failure, sratio
 
 
 def trials(rows):
     """Hand-made trial rows: (robot, strategy, broken, successes out of 4 runs)."""
     out = []
     for robot, strategy, broken, successes in rows:
-        level = 0 if broken == "none" else broken.count("-") + 1
+        level = failure.level(broken)
         for run in range(4):
             out.append({"robot": robot, "strategy": strategy, "broken": broken, "level": level, "run": run,
                         "success": run < successes, "iterations": 10 + run, "wall_time": 1.0})

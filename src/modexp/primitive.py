@@ -18,7 +18,9 @@ import numpy as np
 
 from . import cost, cpg
 from .failure import Failure
+from .model import compile_model, model_xml
 from .pso import PSO
+from .robot import Robot
 from .simulation import REASONS, Simulator
 
 log = logging.getLogger("modexp")
@@ -41,7 +43,17 @@ class Learner:
 
     @classmethod
     def open(cls, model_path: str, settings: dict, threads: int = 1) -> "Learner":
-        model = mujoco.MjModel.from_xml_path(str(model_path))
+        """The model stage's MJCF file, as the workflow's stages use it."""
+        return cls._of(mujoco.MjModel.from_xml_path(str(model_path)), settings, threads)
+
+    @classmethod
+    def build(cls, robot: Robot, settings: dict, threads: int = 1) -> "Learner":
+        """The robot in the scene straight from its robot file, no MJCF file in between
+        (tests, scripts, benchmarks)."""
+        return cls._of(compile_model(model_xml(robot, settings)), settings, threads)
+
+    @classmethod
+    def _of(cls, model: mujoco.MjModel, settings: dict, threads: int) -> "Learner":
         sim = Simulator(model, threads)
         return cls(sim, settings, sim.initial_state())
 

@@ -1,7 +1,8 @@
 """What a stage's results depend on beyond its config: the package code it runs.
 
 Snakemake's own code trigger covers only a rule's text, so each rule carries a hash of the
-modules its stage runs as a param. The hash is of the code's syntax tree without docstrings
+modules its stage runs as a param: its entry module and every modexp module reached from it
+by imports. The hash is of the code's syntax tree without docstrings
 (comments are not in the tree), so editing the prose does not rerun a study of many hours.
 """
 
@@ -29,7 +30,26 @@ def source_hash(*sources: str) -> str:
     return digest.hexdigest()[:16]
 
 
+def _imports(tree: ast.AST) -> set[str]:
+    """The modexp modules a module imports, anywhere in it (`from . import x`, `from .x import y`)."""
+    names = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.level == 1:
+            names.update([node.module] if node.module else [alias.name for alias in node.names])
+    return names
+
+
 def code_hash(*modules: str) -> str:
-    """The hash of modexp modules by name; cli is always included, every stage runs through it."""
+    """The hash of modexp modules by name and every modexp module they import, so a rule
+    names only its stage's entry points; cli (its imports not followed: it reaches every
+    stage) and io (its output writing) are always included."""
     here = Path(__file__).parent
-    return source_hash(*((here / f"{name}.py").read_text() for name in ("cli",) + modules))
+    sources, todo = {}, ["cli", "io", *modules]
+    while todo:
+        name = todo.pop()
+        if name in sources:
+            continue
+        sources[name] = (here / f"{name}.py").read_text()
+        if name != "cli":
+            todo.extend(_imports(ast.parse(sources[name])))
+    return source_hash(*(sources[name] for name in sorted(sources)))

@@ -59,11 +59,3 @@ class PSO:
         outside = (moved < self.lo) | (moved > self.hi)
         self.x = np.clip(moved, self.lo, self.hi)
         self.v[outside] = 0.0
-
-
-def minimise(objective, lo, hi, settings: dict, rng: np.random.Generator, start=None) -> PSO:
-    """Run PSO on a batch objective f(X: (n, dim)) -> (n,) for settings['iterations'] iterations."""
-    swarm = PSO(lo, hi, settings, rng, start)
-    for _ in range(settings["iterations"]):
-        swarm.tell(objective(swarm.ask()))
-    return swarm

@@ -1,8 +1,7 @@
 # Stage 3: RRT-MP failure-recovery evaluation, rrt.runs runs per robot, strategy and failure set.
 RUN_SETTINGS = ("seed", "module", "cpg", "primitives", "rrt", "scene")
-RUN_CODE = code_hash("rrt_mp", "evaluation", "cpg", "simulation", "cost", "primitive", "failure", "model", "robot", "io")
+RUN_CODE = code_hash("evaluation")
 EXECUTE_SETTINGS = ("seed", "module", "cpg", "primitives")
-EXECUTE_CODE = code_hash("evaluation", "cpg", "simulation", "cost", "primitive", "failure", "model", "robot", "io")
 
 
 def strategy_primitives(wildcards):
@@ -46,7 +45,7 @@ rule execute:
         strategy="r|a|m",
     params:
         settings=lambda wildcards: settings(*EXECUTE_SETTINGS),
-        code=EXECUTE_CODE,
+        code=RUN_CODE,
     log:
         "results/logs/execute/{robot}/{strategy}/{broken}.log",
     shell:

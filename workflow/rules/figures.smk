@@ -1,6 +1,6 @@
 # Stage 4: s-ratio tables, the paper's figures, and what the report shows.
 FIG11 = config["figures"]["fig11"]
-FIGURE_CODE = code_hash("figures", "schematic", "robot", "failure", "evaluation", "io")
+FIGURE_CODE = code_hash("figures")
 EXAMPLES = [(robot, broken) for robot, sets in config["rrt"]["examples"].items() for broken in sets]
 
 
@@ -13,7 +13,7 @@ rule tables:
         trials=per_set("results/trials/{robot}/{strategy}/{broken}.csv"),
         details=per_set("results/trials/{robot}/{strategy}/{broken}.json"),
     params:
-        code=code_hash("sratio", "failure", "evaluation", "io"),
+        code=code_hash("sratio"),
     output:
         sratio=report("results/tables/sratio.csv", caption=caption("sratio"), category="Tables"),
         summary=report("results/tables/summary.csv", caption=caption("summary"), category="Tables"),

@@ -1,6 +1,6 @@
 # Stage 2: learning the motion primitives with PSO (paper Sec. IV, V-A).
 LEARN_SETTINGS = ("seed", "module", "cpg", "pso", "primitives")
-LEARN_CODE = code_hash("cpg", "simulation", "pso", "cost", "primitive", "failure", "model", "robot", "io")
+LEARN_CODE = code_hash("primitive")
 
 
 rule predefined:

@@ -9,7 +9,7 @@ rule model:
         schematic="results/models/{robot}.png",
     params:
         settings=lambda wildcards: settings("module", "servo", "physics", scene=("start", "obstacles")),
-        code=code_hash("robot", "model", "schematic"),
+        code=code_hash("model", "schematic"),
     log:
         "results/logs/model/{robot}.log",
     shell:
