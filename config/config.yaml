@@ -46,6 +46,14 @@ primitives:
   predefined: [left, forward, right, back]   # paper: move-left, move-forward, move-right, move-back
   virtual_goal: 100.0           # module sizes; far enough that D - d measures progress in the direction
   taskbased: 4                  # paper: K = 4 task-based primitives learned together
+  # How PSO learns the K primitives together under the hull cost, 20 particles x 100
+  # iterations per primitive either way (docs/REPRODUCTION.md, "Task-based learning"):
+  # cooperative: x^ split by primitive, one 20-particle swarm per primitive, each particle
+  #   scored by the hull of its end point with the other primitives' best (CPSO-S_K, van den
+  #   Bergh & Engelbrecht 2004); each swarm searches 4m dimensions, as a predefined one does;
+  # single: x^ as one 20-particle swarm in K x 4m dimensions (224 for the Lizard), which
+  #   stalls at a third of the hull that the predefined primitives' end points span.
+  taskbased_learner: cooperative
 
 failures:
   levels: [0, 1, 2, 3]          # paper: i = 0..3 broken modules, every combination
@@ -70,7 +78,7 @@ rrt:
   goal_bias: 0.2                # share of q_rand on the goal; calibrated (0.1-0.35 tried): more traps the tree at the wall, less misses the goal
   goal_on_path: true            # the goal counts when the new edge's pivot passes through it (the robot stops there); false: only its end point
   cache: true                   # re-expanding a node with the same primitive is not simulated again
-  examples: {quadropod: [2-6]}  # trees saved for Fig. 8 (Quadropod, two broken modules)
+  examples: {quadropod: [2-6]}  # trees saved for Fig. 8 (Quadropod, two broken modules); robots outside `robots` are skipped
 
 figures:
-  fig11: {quadropod: 2-6, lizard: 3-7, dog: 5-9}   # one failure set per row of Fig. 11
+  fig11: {quadropod: 2-6, lizard: 3-7, dog: 5-9}   # one failure set per row of Fig. 11; rows of robots outside `robots` are skipped (the Dog's, unless it is a study robot)

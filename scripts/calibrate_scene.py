@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 from pathlib import Path
 
 from joblib import Parallel, delayed
@@ -39,10 +40,13 @@ PLANNER = ("rrt", "scene", "seed")  # what a variant may change without relearni
 
 
 def healthy_runs(config: dict, robot: str, primitives: dict):
-    """The evaluate stage's trial table for the healthy robot with strategy r."""
+    """The evaluate stage's trial table for the healthy robot with strategy r, and the mean
+    planning time of a run (s)."""
     learner = Learner.build(load_robot(robot_path(config, robot)), config)
     try:
-        return evaluate(learner, primitives, Failure(), robot, "r")[0]
+        t0 = time.perf_counter()
+        trials = evaluate(learner, primitives, Failure(), robot, "r")[0]
+        return trials, (time.perf_counter() - t0) / len(trials)
     finally:
         learner.sim.close()
 
@@ -76,10 +80,10 @@ def main(argv=None) -> int:
         sys.exit("calibrate_scene: " + " ".join(str(err).splitlines()[:2]))
     tables = Parallel(n_jobs=len(primitives))(delayed(healthy_runs)(config, r, p) for r, p in primitives.items())
     print(f"variant {json.dumps(variant)}")
-    for robot, t in zip(primitives, tables):
+    for robot, (t, seconds) in zip(primitives, tables):
         missed = t.loc[~t.success, "distance"].round(2).tolist()
         print(f"{robot:10s} {t.success.sum()}/{len(t)} reached  iterations {t.iterations.mean():.1f}"
-              f"  planning {t.wall_time.mean():.2f} s/run  missed by {missed}")
+              f"  planning {seconds:.2f} s/run  missed by {missed}")
     return 0
 
 

@@ -39,7 +39,7 @@ def test_missing_input_file_and_bad_settings_are_one_line_errors(tmp_path):
 
 
 def test_same_seed_same_results_at_one_and_two_threads(tmp_path, smoke_config):
-    """Learning and evaluation jobs give identical outputs whatever the thread count."""
+    """Learning and evaluation jobs write byte-identical files whatever the thread count."""
     from modexp.model import model_xml
     from modexp.robot import load_robot
 
@@ -57,10 +57,5 @@ def test_same_seed_same_results_at_one_and_two_threads(tmp_path, smoke_config):
                      "--primitives", learned, "--settings", settings, "--threads", threads, "--out", trials,
                      "--details", tmp_path / f"details{threads}.json")
         assert run.returncode == 0, run.stderr
-        primitives = json.loads(learned.read_text())
-        outputs[threads] = (primitives["primitives"], primitives["history"],
-                            trials.read_text().splitlines(), json.loads((tmp_path / f"details{threads}.json").read_text()))
-    one, two = outputs[1], outputs[2]
-    assert one[0] == two[0] and one[1] == two[1]  # the same primitives and PSO history
-    assert [r.rsplit(",", 1)[0] for r in one[2]] == [r.rsplit(",", 1)[0] for r in two[2]]  # all but wall_time
-    assert one[3] == two[3]  # plans, tree and executed primitives
+        outputs[threads] = [path.read_bytes() for path in (learned, trials, tmp_path / f"details{threads}.json")]
+    assert outputs[1] == outputs[2]  # byte-identical: no timings in results

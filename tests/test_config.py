@@ -43,13 +43,27 @@ def test_schema_refuses_bad_values_naming_the_key(paper_config, edit, key):
     (lambda c: c.update(robots=["octopus"]), "octopus"),
     (lambda c: c["failures"].update(levels=[0, 10]), "failures.levels"),
     (lambda c: c["rrt"].update(examples={"quadropod": ["9-2"]}), "rrt.examples.quadropod"),
-    (lambda c: c["rrt"].update(examples={"dog": ["1-2"]}), "rrt.examples.dog"),
+    (lambda c: c["failures"].update(levels=[0, 9]), "at most 8"),
 ])
 def test_semantic_checks_name_the_key(paper_config, edit, key):
     config = copy.deepcopy(paper_config)
     edit(config)
     with pytest.raises(ConfigError, match=key):
         check(config)
+
+
+def test_examples_and_rows_of_robots_outside_the_study_are_skipped(paper_config):
+    config = copy.deepcopy(paper_config)
+    config.update(robots=["lizard"])  # the README's one-robot run: the Quadropod's example and row stay out
+    config["rrt"]["examples"]["dog"] = ["99-98"]  # not checked: the Dog is not studied
+    check(config)
+
+
+def test_one_robot_overlay_runs_from_the_command_line():
+    run = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2", "--config", "robots=[lizard]",
+                          "--snakefile", str(ROOT / "Snakefile")], capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 0, run.stderr[-2000:]
+    assert "quadropod/" not in run.stdout.replace("models/quadropod", "")  # modelled for Fig. 7, never learned
 
 
 def test_negative_particle_count_stops_snakemake_before_any_job(tmp_path):

@@ -90,3 +90,50 @@ def test_infeasible_particles_never_become_best():
     f = lambda x: np.where(x[:, 0] > 0, np.inf, (x ** 2).sum(axis=1))  # noqa: E731
     swarm = minimise(f, lo, hi, SETTINGS, np.random.default_rng(2))
     assert swarm.best[0] <= 0 and np.isfinite(swarm.best_cost)
+
+
+def square_hull(parts, iterations=60, seed=3):
+    """K = 4 points in [-1, 1]^2 spread by the hull cost: the optimum is the square's corners (area 4)."""
+    from modexp.pso import CooperativePSO
+
+    lo, hi = np.full(2, -1.0), np.full(2, 1.0)
+    rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(parts)]
+    swarm = CooperativePSO(lo, hi, parts, SETTINGS, rngs, lambda ends: -cost.hull_area([e for e in ends if e is not None]))
+    for _ in range(iterations):
+        x = swarm.ask()
+        swarm.tell([p if p[0] > -0.99 or p[1] < 0.99 else None for p in x])  # one corner region is infeasible
+    return swarm
+
+
+def test_cooperative_pso_solves_the_hull_problem_and_is_seeded():
+    swarm = square_hull(4)
+    # the corner (-1, 1) is infeasible, so the best hull stays just under 4
+    assert 3.9 < -swarm.best_cost <= 4.0
+    assert -swarm.best_cost == pytest.approx(cost.hull_area(swarm.best))  # best_cost is the context's hull
+    assert all(np.diff(swarm.history) <= 0)  # the context only improves
+    assert swarm.evaluations == 4 * SETTINGS["particles"] * 60
+    again = square_hull(4)
+    assert np.array_equal(swarm.best, again.best) and swarm.history == again.history
+    assert not np.array_equal(swarm.best, square_hull(4, seed=4).best)
+
+
+def test_cooperative_pso_beats_one_swarm_in_the_joint_space():
+    """The two task-based learners on a known problem with the same point evaluations (4 x 20 x 30):
+    a part is 28 parameters whose two halves' means are its end point, as 4m CPG parameters make
+    one primitive's end point; one swarm in 4 x 28 dimensions spreads the 4 points much less."""
+    from modexp.pso import CooperativePSO
+
+    d = 28
+    lo, hi = np.full(d, -1.0), np.full(d, 1.0)
+
+    def end(part):
+        return part.reshape(2, -1).mean(axis=1)
+
+    single = PSO(np.tile(lo, 4), np.tile(hi, 4), SETTINGS, np.random.default_rng(3))
+    rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(3).spawn(4)]
+    split = CooperativePSO(lo, hi, 4, SETTINGS, rngs, lambda ends: -cost.hull_area([e for e in ends if e is not None]))
+    for _ in range(30):
+        single.tell(np.array([-cost.hull_area([end(q) for q in p.reshape(4, d)]) for p in single.ask()]))
+        split.tell([end(p) for p in split.ask()])
+    assert split.evaluations * 1 == single.evaluations * 4  # the same simulations, one per primitive
+    assert -split.best_cost > 2 * -single.best_cost

@@ -11,7 +11,7 @@ def trials(rows):
         level = failure.level(broken)
         for run in range(4):
             out.append({"robot": robot, "strategy": strategy, "broken": broken, "level": level, "run": run,
-                        "success": run < successes, "iterations": 10 + run, "wall_time": 1.0})
+                        "success": run < successes, "iterations": 10 + run})
     return pd.DataFrame(out)
 
 

@@ -85,8 +85,7 @@ def cmd_evaluate(args) -> None:
                               "primitives": executed, "plans": plans, "tree": tree})
     with atomic_path(args.out) as tmp:
         trials.to_csv(tmp, index=False)
-    print(f"{args.robot} {args.strategy} {failure.name}: s-ratio {100 * trials.success.mean():.0f} %, "
-          f"mean planning time {trials.wall_time.mean():.2f} s", file=sys.stderr)
+    print(f"{args.robot} {args.strategy} {failure.name}: s-ratio {100 * trials.success.mean():.0f} %", file=sys.stderr)
 
 
 def cmd_execute(args) -> None:

@@ -30,9 +30,10 @@ def robot_path(config: dict, name: str) -> Path:
 
 
 def study_robots(config: dict) -> list[str]:
-    """Every robot the workflow touches: the study's, the gallery's and the figures'."""
-    names = list(config["robots"]) + list(config["gallery"]) + list(config["figures"]["fig11"])
-    return list(dict.fromkeys(names))
+    """Every robot the workflow touches: the failure study's and the gallery's (Fig. 7).
+    Fig. 8 examples and Fig. 11 rows follow the failure study: those of other robots are
+    skipped, so an overlay that names other study robots needs no other change."""
+    return list(dict.fromkeys(list(config["robots"]) + list(config["gallery"])))
 
 
 def check(config: dict) -> dict[str, Robot]:
@@ -52,13 +53,14 @@ def check(config: dict) -> dict[str, Robot]:
         except RobotError as err:
             raise ConfigError(f"robot {name!r}: {err}") from None
     for name in config["robots"]:
-        too_many = [i for i in config["failures"]["levels"] if i > robots[name].m]
+        too_many = [i for i in config["failures"]["levels"] if i >= robots[name].m]
         if too_many:
-            raise ConfigError(f"failures.levels: {too_many} broken modules exceed the {robots[name].m} modules of {name}")
+            raise ConfigError(f"failures.levels: {too_many} broken modules leave no working joint"
+                              f" of the {robots[name].m} modules of {name} (at most {robots[name].m - 1})")
     for key, table in (("rrt.examples", config["rrt"]["examples"]), ("figures.fig11", config["figures"]["fig11"])):
         for name, sets in table.items():
-            if key == "rrt.examples" and name not in config["robots"]:
-                raise ConfigError(f"{key}.{name}: trees are drawn for the failure study's robots {config['robots']}")
+            if name not in config["robots"]:
+                continue  # follows the failure study (study_robots)
             for text in [sets] if isinstance(sets, str) else sets:
                 try:
                     failure.parse(text, robots[name].m)

@@ -7,6 +7,8 @@ learned with the failure; the Snakemake rule picks the primitives file, this mod
 
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 import pandas as pd
 
@@ -15,9 +17,10 @@ from .failure import Failure
 from .primitive import Learner, parameters, predefined_costs, seed_for
 from .rrt_mp import plan
 
+log = logging.getLogger("modexp")
 STRATEGIES = ("r", "a", "m")
 TRIAL_COLUMNS = ["robot", "strategy", "broken", "level", "run", "seed", "success", "iterations", "tree_size",
-                 "plan_length", "distance", "simulations", "cache_hits", "wall_time"]
+                 "plan_length", "distance", "simulations", "cache_hits"]
 
 
 def execute(learner: Learner, primitives_json: dict, failure: Failure) -> list[dict]:
@@ -51,8 +54,9 @@ def evaluate(learner: Learner, primitives_json: dict, failure: Failure, robot: s
             "run": run, "seed": int(seed.generate_state(1)[0]), "success": result.success,
             "iterations": result.iterations, "tree_size": len(result.tree.states), "plan_length": len(steps),
             "distance": result.distance, "simulations": result.simulations, "cache_hits": result.cache_hits,
-            "wall_time": result.wall_time,
         })
+        log.info("run %d: %s in %d iterations, planning time %.2f s", run,
+                 "reached the goal" if result.success else "missed", result.iterations, result.wall_time)
         plans.append({"run": run, "success": result.success, "steps": steps})
         if run == 0:
             tree = dict(result.tree.to_json(), plan=result.plan_nodes, success=result.success)

@@ -9,7 +9,6 @@ four predefined swarms, or the K primitives of every task-based particle, togeth
 from __future__ import annotations
 
 import logging
-import time
 import zlib
 from dataclasses import dataclass
 
@@ -19,7 +18,7 @@ import numpy as np
 from . import cost, cpg
 from .failure import Failure
 from .model import compile_model, model_xml
-from .pso import PSO
+from .pso import PSO, CooperativePSO
 from .robot import Robot
 from .simulation import REASONS, Simulator
 
@@ -132,12 +131,14 @@ def learn_predefined(learner: Learner, failure: Failure, seed: np.random.SeedSeq
     swarms = [PSO(lo, hi, pso, rng, None if start is None else start[k]) for k, rng in enumerate(rngs)]
     n = pso["particles"]
     directions = np.repeat(names, n)
-    t0 = time.perf_counter()
+    infeasible = []
     for iteration in range(pso["iterations"]):
         x = np.concatenate([s.ask() for s in swarms])
-        fitness = predefined_costs(learner, directions, learner.simulate(x, failure))
+        outcome = learner.simulate(x, failure)
+        fitness = predefined_costs(learner, directions, outcome)
         for k, swarm in enumerate(swarms):
             swarm.tell(-fitness[k * n:(k + 1) * n])
+        infeasible.append(_infeasible_share(outcome))
         log.info("iteration %d/%d best D-d: %s", iteration + 1, pso["iterations"],
                  " ".join(f"{name}={-s.best_cost:.3f}" for name, s in zip(names, swarms)))
     best = np.array([s.best for s in swarms])
@@ -148,41 +149,81 @@ def learn_predefined(learner: Learner, failure: Failure, seed: np.random.SeedSeq
         "failure": failure.name,
         "primitives": primitives,
         "history": [[-c for c in s.history] for s in swarms],
+        "infeasible": infeasible,
         "simulations": sum(s.evaluations for s in swarms) + len(names),
-        "wall_time": time.perf_counter() - t0,
     }
 
 
-def learn_taskbased(learner: Learner, failure: Failure, seed: np.random.SeedSequence) -> dict:
-    """K primitives learned together as one vector (x^1..x^K); cost = hull area of their end points."""
+def _infeasible_share(outcome) -> float:
+    """Share of an iteration's rollouts that were infeasible (the convergence diagnosis)."""
+    return round(float(np.mean(~outcome.feasible)), 6)
+
+
+def _hull_cost(learner: Learner, outcome, batch: int) -> np.ndarray:
+    K = learner.settings["primitives"]["taskbased"]
+    ends = (outcome.pivot[:, -1, :2] / learner.size).reshape(batch, K, 2)
+    return cost.taskbased(ends, outcome.feasible.reshape(batch, K))
+
+
+def _single_swarm(learner: Learner, failure: Failure, seed: np.random.SeedSequence, infeasible: list):
+    """The paper's vector x^ = (x^1..x^K) as one swarm of `particles` in K x 4m dimensions."""
     K = learner.settings["primitives"]["taskbased"]
     pso = learner.settings["pso"]
     lo, hi = learner.bounds()
-    dim = lo.size
     swarm = PSO(np.tile(lo, K), np.tile(hi, K), pso, np.random.default_rng(seed))
-
-    def hull_costs(outcome, batch):
-        ends = (outcome.pivot[:, -1, :2] / learner.size).reshape(batch, K, 2)
-        return cost.taskbased(ends, outcome.feasible.reshape(batch, K))
-
-    t0 = time.perf_counter()
     for iteration in range(pso["iterations"]):
         x = swarm.ask()
-        swarm.tell(-hull_costs(learner.simulate(x.reshape(-1, dim), failure), len(x)))
+        outcome = learner.simulate(x.reshape(-1, lo.size), failure)
+        swarm.tell(-_hull_cost(learner, outcome, len(x)))
+        infeasible.append(_infeasible_share(outcome))
         log.info("iteration %d/%d best hull area: %.3f", iteration + 1, pso["iterations"], -swarm.best_cost)
-    best = swarm.best.reshape(K, dim)
+    return swarm.best.reshape(K, lo.size), swarm.history, swarm.evaluations * K
+
+
+def _cooperative(learner: Learner, failure: Failure, seed: np.random.SeedSequence, infeasible: list):
+    """x^ = (x^1..x^K) split by primitive: one swarm of `particles` per primitive, each
+    particle scored by the hull of its end point with the other primitives' best ones."""
+    K = learner.settings["primitives"]["taskbased"]
+    pso = learner.settings["pso"]
+    lo, hi = learner.bounds()
+
+    def hull(ends):
+        return -cost.hull_area([e for e in ends if e is not None])
+
+    rngs = [np.random.default_rng(s) for s in seed.spawn(K)]
+    swarm = CooperativePSO(lo, hi, K, pso, rngs, hull)
+    for iteration in range(pso["iterations"]):
+        outcome = learner.simulate(swarm.ask(), failure)
+        ends = outcome.pivot[:, -1, :2] / learner.size
+        swarm.tell([end if ok else None for end, ok in zip(ends, outcome.feasible)])
+        infeasible.append(_infeasible_share(outcome))
+        log.info("iteration %d/%d best hull area: %.3f", iteration + 1, pso["iterations"], -swarm.best_cost)
+    return swarm.best, swarm.history, swarm.evaluations
+
+
+TASKBASED_LEARNERS = {"cooperative": _cooperative, "single": _single_swarm}
+
+
+def learn_taskbased(learner: Learner, failure: Failure, seed: np.random.SeedSequence) -> dict:
+    """K primitives learned together under one cost, the hull area of their end points, by
+    the learner that `primitives.taskbased_learner` names."""
+    K = learner.settings["primitives"]["taskbased"]
+    method = learner.settings["primitives"]["taskbased_learner"]
+    infeasible: list[float] = []
+    best, history, simulations = TASKBASED_LEARNERS[method](learner, failure, seed, infeasible)
     outcome = learner.simulate(best, failure)
-    area = float(hull_costs(outcome, 1)[0])
+    area = float(_hull_cost(learner, outcome, 1)[0])
     names = [f"task{k + 1}" for k in range(K)]
     primitives = learner.describe(names, best, outcome, np.full(K, area))
     return {
         "kind": "taskbased",
+        "learner": method,
         "failure": failure.name,
         "hull_area": area,
         "primitives": primitives,
-        "history": [[-c for c in swarm.history]],
-        "simulations": swarm.evaluations * K + K,
-        "wall_time": time.perf_counter() - t0,
+        "history": [[-c for c in history]],
+        "infeasible": infeasible,
+        "simulations": simulations + K,
     }
 
 

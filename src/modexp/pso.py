@@ -39,8 +39,9 @@ class PSO:
     def ask(self) -> np.ndarray:
         return self.x.copy()
 
-    def tell(self, cost) -> None:
-        """Record the swarm's costs, then move it by rule (1) with constriction."""
+    def tell(self, cost) -> np.ndarray:
+        """Record the swarm's costs, then move it by rule (1) with constriction; returns which
+        particles improved their personal best."""
         cost = np.where(np.isnan(cost), np.inf, np.asarray(cost, dtype=float))
         self.evaluations += cost.size
         better = cost < self.pbest_cost
@@ -59,3 +60,61 @@ class PSO:
         outside = (moved < self.lo) | (moved > self.hi)
         self.x = np.clip(moved, self.lo, self.hi)
         self.v[outside] = 0.0
+        return better
+
+
+class CooperativePSO:
+    """K swarms that optimise the K parts of one solution together under a joint cost
+    (CPSO-S_K, van den Bergh & Engelbrecht 2004, IEEE TEC 8(3):225-239).
+
+    One swarm of `particles` per part: a particle is scored by the joint cost of the context
+    (every part's best so far) with its own part swapped in, so each swarm searches the
+    dimension of one part instead of all K at once. The swarms are visited in order and a
+    swarm's new best enters the context before the next swarm is scored. Each particle's
+    outcome (what the joint cost needs of it, e.g. an end point; None when infeasible) is
+    kept, so scoring in a changed context, personal bests included, needs no new simulation.
+    """
+
+    def __init__(self, lo, hi, parts: int, settings: dict, rngs, joint_cost):
+        self.swarms = [PSO(lo, hi, settings, rng) for rng, _ in zip(rngs, range(parts))]
+        self.joint_cost = joint_cost  # list of K outcomes, None where a part has none -> cost
+        self.n = settings["particles"]
+        self.context: list = [None] * parts
+        self.pbest_outcome = [[None] * self.n for _ in range(parts)]
+        self.history: list[float] = []
+
+    def _score(self, k: int, outcome) -> float:
+        if outcome is None:
+            return np.inf
+        context = list(self.context)
+        context[k] = outcome
+        return float(self.joint_cost(context))
+
+    def ask(self) -> np.ndarray:
+        """Every swarm's particles, part 1's first: (K * particles, dim)."""
+        return np.concatenate([s.ask() for s in self.swarms])
+
+    def tell(self, outcomes) -> None:
+        for k, swarm in enumerate(self.swarms):
+            mine = outcomes[k * self.n:(k + 1) * self.n]
+            swarm.pbest_cost = np.array([self._score(k, o) for o in self.pbest_outcome[k]])
+            swarm.best_cost = self._score(k, self.context[k])
+            before = swarm.best_cost
+            better = swarm.tell(np.array([self._score(k, o) for o in mine]))
+            for j in np.flatnonzero(better):
+                self.pbest_outcome[k][j] = mine[j]
+            if swarm.best_cost < before:
+                self.context[k] = self.pbest_outcome[k][int(np.argmin(swarm.pbest_cost))]
+        self.history.append(float(self.joint_cost(self.context)))
+
+    @property
+    def best(self) -> np.ndarray:
+        return np.array([s.best for s in self.swarms])
+
+    @property
+    def best_cost(self) -> float:
+        return self.history[-1] if self.history else np.inf
+
+    @property
+    def evaluations(self) -> int:
+        return sum(s.evaluations for s in self.swarms)

@@ -16,8 +16,7 @@ def sratio(trials: pd.DataFrame) -> pd.DataFrame:
     """One row per robot, strategy and failure set: s-ratio (% of runs that reached the goal)."""
     keys = ["robot", "strategy", "level", "broken"]
     out = trials.groupby(keys, sort=True).agg(runs=("success", "size"), successes=("success", "sum"),
-                                               mean_iterations=("iterations", "mean"),
-                                               mean_wall_time=("wall_time", "mean")).reset_index()
+                                               mean_iterations=("iterations", "mean")).reset_index()
     out["sratio"] = 100.0 * out["successes"] / out["runs"]
     return out
 

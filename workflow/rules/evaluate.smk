@@ -1,7 +1,10 @@
 # Stage 3: RRT-MP failure-recovery evaluation, rrt.runs runs per robot, strategy and failure set.
-RUN_SETTINGS = ("seed", "module", "cpg", "primitives", "rrt", "scene")
+RUN_SETTINGS = ("seed", "module", "cpg", "scene")
 RUN_CODE = code_hash("evaluation")
-EXECUTE_SETTINGS = ("seed", "module", "cpg", "primitives")
+EXECUTE_SETTINGS = ("seed", "module", "cpg")
+# What the runs read of primitives and rrt: not how the primitives were learned, nor which
+# trees Fig. 8 draws (adding an example must not rerun every evaluation).
+RUN_PARTS = {"primitives": ("virtual_goal",), "rrt": tuple(k for k in config["rrt"] if k != "examples")}
 
 
 def strategy_primitives(wildcards):
@@ -22,7 +25,7 @@ rule evaluate:
     wildcard_constraints:
         strategy="r|a|m",
     params:
-        settings=lambda wildcards: settings(*RUN_SETTINGS),
+        settings=lambda wildcards: settings(*RUN_SETTINGS, **RUN_PARTS),
         code=RUN_CODE,
     threads: config["threads"]
     log:
@@ -44,7 +47,7 @@ rule execute:
     wildcard_constraints:
         strategy="r|a|m",
     params:
-        settings=lambda wildcards: settings(*EXECUTE_SETTINGS),
+        settings=lambda wildcards: settings(*EXECUTE_SETTINGS, primitives=("virtual_goal",)),
         code=RUN_CODE,
     log:
         "results/logs/execute/{robot}/{strategy}/{broken}.log",

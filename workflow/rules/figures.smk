@@ -1,7 +1,7 @@
 # Stage 4: s-ratio tables, the paper's figures, and what the report shows.
-FIG11 = config["figures"]["fig11"]
+FIG11 = {robot: broken for robot, broken in config["figures"]["fig11"].items() if robot in STUDY}
 FIGURE_CODE = code_hash("figures")
-EXAMPLES = [(robot, broken) for robot, sets in config["rrt"]["examples"].items() for broken in sets]
+EXAMPLES = [(robot, broken) for robot, sets in config["rrt"]["examples"].items() if robot in STUDY for broken in sets]
 
 
 def caption(name):

@@ -1,5 +1,7 @@
 # Stage 2: learning the motion primitives with PSO (paper Sec. IV, V-A).
-LEARN_SETTINGS = ("seed", "module", "cpg", "pso", "primitives")
+LEARN_SETTINGS = ("seed", "module", "cpg", "pso")
+PREDEFINED = {"primitives": ("predefined", "virtual_goal")}  # the task-based keys do not rerun a and r
+TASKBASED = {"primitives": ("taskbased", "taskbased_learner")}
 LEARN_CODE = code_hash("primitive")
 
 
@@ -9,7 +11,7 @@ rule predefined:
     output:
         "results/primitives/{robot}/predefined.json",
     params:
-        settings=lambda wildcards: settings(*LEARN_SETTINGS),
+        settings=lambda wildcards: settings(*LEARN_SETTINGS, **PREDEFINED),
         code=LEARN_CODE,
     threads: config["threads"]
     log:
@@ -28,7 +30,7 @@ rule adapted:
     output:
         "results/primitives/{robot}/adapted/{broken}.json",
     params:
-        settings=lambda wildcards: settings(*LEARN_SETTINGS),
+        settings=lambda wildcards: settings(*LEARN_SETTINGS, **PREDEFINED),
         code=LEARN_CODE,
     threads: config["threads"]
     log:
@@ -46,7 +48,7 @@ rule taskbased:
     output:
         "results/primitives/{robot}/taskbased/{broken}.json",
     params:
-        settings=lambda wildcards: settings(*LEARN_SETTINGS),
+        settings=lambda wildcards: settings(*LEARN_SETTINGS, **TASKBASED),
         code=LEARN_CODE,
     threads: config["threads"]
     log:

@@ -90,6 +90,7 @@ properties:
         default: [left, forward, right, back]
       virtual_goal: {type: number, exclusiveMinimum: 0, default: 100.0}
       taskbased: {type: integer, minimum: 1, default: 4}
+      taskbased_learner: {enum: [cooperative, single], default: cooperative}
     default: {}
   failures:
     type: object

@@ -1,0 +1,27 @@
+"""Learning the primitives: the task-based learners' budget, determinism and what they record."""
+
+import copy
+
+import numpy as np
+import pytest
+
+from modexp.failure import Failure
+from modexp.primitive import learn_taskbased, seed_for
+
+
+@pytest.mark.parametrize("method", ["cooperative", "single"])
+def test_taskbased_learners_spend_the_stated_simulations_and_are_seeded(quadropod, method):
+    settings = copy.deepcopy(quadropod.settings)
+    settings["primitives"]["taskbased_learner"] = method
+    learner = copy.copy(quadropod)
+    learner.settings = settings
+    K, pso = settings["primitives"]["taskbased"], settings["pso"]
+    runs = [learn_taskbased(learner, Failure(), seed_for(1, "quadropod", "none", "taskbased")) for _ in range(2)]
+    result = runs[0]
+    assert result["simulations"] == K * pso["particles"] * pso["iterations"] + K
+    assert result["learner"] == method and len(result["primitives"]) == K
+    assert len(result["history"][0]) == len(result["infeasible"]) == pso["iterations"]
+    assert all(0.0 <= share <= 1.0 for share in result["infeasible"])
+    assert np.all(np.diff(result["history"][0]) >= 0)  # the best hull never shrinks
+    assert result["hull_area"] == pytest.approx(result["history"][0][-1])  # the final rollout is the best's
+    assert runs[0] == runs[1]
