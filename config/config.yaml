@@ -81,4 +81,5 @@ rrt:
   examples: {quadropod: [2-6]}  # trees saved for Fig. 8 (Quadropod, two broken modules); robots outside `robots` are skipped
 
 figures:
+  convergence: 3                # failure sets per robot, beside the healthy one, whose learning curves the supplementary figure draws
   fig11: {quadropod: 2-6, lizard: 3-7, dog: 5-9}   # one failure set per row of Fig. 11; rows of robots outside `robots` are skipped (the Dog's, unless it is a study robot)

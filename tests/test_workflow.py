@@ -41,13 +41,13 @@ def test_learning_and_evaluation_ran_for_every_strategy(smoke_study):
 
 
 def test_report_holds_every_figure(smoke_study):
-    for name in ("fig07", "fig08_quadropod_2-6", "fig09", "fig10", "fig11"):
+    for name in ("fig07", "fig08_quadropod_2-6", "fig09", "fig10", "fig11", "convergence"):
         assert (smoke_study / f"results/figures/{name}.png").stat().st_size > 0
         assert (smoke_study / f"results/figures/{name}.pdf").stat().st_size > 0
     run = snakemake(smoke_study, "--report", "results/report.html")
     assert run.returncode == 0, run.stderr[-3000:]
     html = (smoke_study / "results/report.html").read_text(errors="ignore")
-    for name in ("fig07.png", "fig09.png", "fig10.png", "fig11.png", "summary.csv"):
+    for name in ("fig07.png", "fig09.png", "fig10.png", "fig11.png", "convergence.png", "summary.csv"):
         assert name in html
 
 
@@ -94,3 +94,32 @@ def test_changing_the_planner_reruns_only_the_evaluation_and_what_follows(smoke_
     jobs = {line.split()[0] for line in out.split("Job stats:")[1].split("Reasons")[0].splitlines()[3:] if line.strip()}
     assert "evaluate" in jobs and "tables" in jobs
     assert not jobs & {"model", "predefined", "adapted", "taskbased"}
+
+
+def planned(run) -> dict:
+    """Job counts of a dry run's plan."""
+    out = run.stdout + run.stderr
+    assert run.returncode == 0, out[-3000:]
+    if "Job stats:" not in out:
+        return {}
+    rows = out.split("Job stats:")[1].split("Reasons")[0].splitlines()[3:]
+    cells = [r.split() for r in rows]
+    return {c[0]: int(c[1]) for c in cells if len(c) == 2 and c[1].isdigit() and c[0] != "total"}
+
+
+def test_a_new_fig08_example_runs_only_its_own_set(smoke_study, tmp_path):
+    overlay = tmp_path / "example.yaml"
+    overlay.write_text('rrt: {examples: {quadropod: [2-6, "7"]}}\n')
+    run = snakemake(smoke_study, "-n", overlays=[overlay])
+    jobs = planned(run)
+    assert jobs.get("evaluate") == 3 and "evaluate" in run.stdout and "broken=7" in run.stdout
+    assert "tables" not in jobs  # the example stays out of the study's tables
+
+
+def test_changing_the_taskbased_learner_reruns_only_strategy_m(smoke_study, tmp_path):
+    overlay = tmp_path / "learner.yaml"
+    overlay.write_text("primitives: {taskbased_learner: single}\n")
+    run = snakemake(smoke_study, "-n", overlays=[overlay])
+    jobs = planned(run)
+    assert jobs["taskbased"] >= 1 and "predefined" not in jobs and "adapted" not in jobs
+    assert "strategy=r" not in run.stdout and "strategy=a" not in run.stdout

@@ -141,6 +141,8 @@ def cmd_figure(args) -> None:
             panels = {key: read_json(next(files))["primitives"] for key in ("healthy", "r", "a", "m")}
             rows.append(dict(panels, robot=load_robot(robot_path), broken=broken))
         figures.fig11_primitives(rows, args.out)
+    elif args.name == "convergence":
+        figures.convergence([read_json(path) for path in args.primitives], args.out)
 
 
 def _run_args(p, what: str) -> None:
@@ -185,12 +187,13 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--out-dir", required=True)
     p.set_defaults(func=cmd_tables)
     p = sub.add_parser("figure", help="one of the paper's figures")
-    p.add_argument("name", choices=["fig07", "fig08", "fig09", "fig10", "fig11"])
+    p.add_argument("name", choices=["fig07", "fig08", "fig09", "fig10", "fig11", "convergence"])
     p.add_argument("--out", required=True, help="output PNG (a PDF is written beside it)")
     p.add_argument("--robots", nargs="*", default=[], help="robot files (fig07, fig11)")
     p.add_argument("--sets", nargs="*", default=[], help="failure set per robot (fig11)")
     p.add_argument("--primitives", nargs="*", default=[],
-                   help="fig11: per robot, the predefined, executed r, adapted and task-based JSONs")
+                   help="fig11: per robot, the predefined, executed r, adapted and task-based JSONs;"
+                        " convergence: predefined, adapted and task-based JSONs")
     p.add_argument("--details", nargs="*", default=[], help="fig08: the trials JSONs of r, a and m")
     p.add_argument("--robot", help="fig08: robot name")
     p.add_argument("--broken", help="fig08: failure set")

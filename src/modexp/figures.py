@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Circle, Rectangle  # noqa: E402
 
-from . import failure, schematic  # noqa: E402
+from . import cost, failure, schematic  # noqa: E402
 from .evaluation import STRATEGIES  # noqa: E402
 
 COLOURS = {"r": "#1f77b4", "a": "#2ca02c", "m": "#d62728"}
@@ -155,5 +155,58 @@ def fig11_primitives(rows: list[dict], png) -> None:
     for ax, title in zip(axes[0], columns):
         ax.set_title(title if ax is not axes[0][0] else ax.get_title(), fontsize=9)
     fig.supxlabel("pivot displacement over tau, x [module sizes]  (dotted: infeasible)", fontsize=9)
+    fig.tight_layout()
+    save(fig, png)
+
+
+def end_point_hull(primitives: list[dict]) -> float:
+    """Hull area of a primitive set's end points: for predefined ones, a feasible answer to
+    the task-based problem that the task-based learner should at least match."""
+    return cost.hull_area([[p["end_pose"]["x"], p["end_pose"]["y"]] for p in primitives if p["feasible"]])
+
+
+LEARNER_STYLES = {"cooperative": "-", "single": "--"}
+
+
+def convergence(learned: list[dict], png) -> None:
+    """Supplementary: the learning curves. Per robot, (a) the task-based best hull area per
+    iteration beside the hull of the predefined (healthy) or adapted primitives' end points
+    (dotted), (b) those swarms' best D - d, (c) the share of infeasible rollouts per iteration."""
+    robots = list(dict.fromkeys(j["robot"] for j in learned))
+    fig, axes = plt.subplots(len(robots), 3, figsize=(13, 3.0 * len(robots)), squeeze=False)
+    for ax_row, robot in zip(axes, robots):
+        mine = [j for j in learned if j["robot"] == robot]
+        sets = list(dict.fromkeys(j["failure"] for j in mine))
+        for k, broken in enumerate(sets):
+            colour = PRIMITIVE_COLOURS[k % len(PRIMITIVE_COLOURS)]
+            for j in (j for j in mine if j["failure"] == broken):
+                it = np.arange(1, len(j["history"][0]) + 1)
+                share = j.get("infeasible", [])
+                if j["kind"] == "taskbased":
+                    style = LEARNER_STYLES[j.get("learner", "single")]
+                    ax_row[0].plot(it, j["history"][0], style, color=colour, lw=1.3,
+                                   label=f"{broken} ({j.get('learner', 'single')})")
+                    if share:
+                        ax_row[2].plot(it, share, style, color=colour, lw=1.0)
+                else:
+                    ax_row[0].axhline(end_point_hull(j["primitives"]), color=colour, ls=":", lw=1.0)
+                    ax_row[1].plot(it, np.mean(j["history"], axis=0), "-", color=colour, lw=1.3,
+                                   label=f"{broken} ({j['kind']})")
+                    if share:
+                        ax_row[2].plot(it, share, ":", color=colour, lw=1.0)
+        ax_row[0].set_ylabel(f"{robot}\nbest hull area [size$^2$]")
+        ax_row[1].set_ylabel("best D - d, mean of the 4 [sizes]")
+        ax_row[2].set_ylabel("infeasible rollouts [share]")
+        ax_row[2].set_ylim(-0.03, 1.03)
+        for ax in ax_row:
+            ax.grid(alpha=0.3)
+        ax_row[0].legend(fontsize=6, loc="lower right")
+        ax_row[1].legend(fontsize=6, loc="lower right")
+    titles = ["(a) task-based (dotted: hull of the predefined/adapted end points)", "(b) predefined / adapted swarms",
+              "(c) infeasible (solid/dashed: task-based, dotted: predefined)"]
+    for ax, title in zip(axes[0], titles):
+        ax.set_title(title, fontsize=8)
+    for ax in axes[-1]:
+        ax.set_xlabel("PSO iteration")
     fig.tight_layout()
     save(fig, png)

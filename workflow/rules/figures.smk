@@ -112,6 +112,33 @@ rule fig11:
         " --out {output.png} > {log} 2>&1"
 
 
+def convergence_inputs(wildcards):
+    """Per study robot: the healthy robot's predefined and task-based learning, then the first
+    `figures.convergence` failing sets' adapted and task-based learning."""
+    files = []
+    for robot in STUDY:
+        failing = [b for b in SETS[robot] if b != "none"][: config["figures"]["convergence"]]
+        files += [f"results/primitives/{robot}/predefined.json", f"results/primitives/{robot}/taskbased/none.json"]
+        for broken in failing:
+            files += [f"results/primitives/{robot}/adapted/{broken}.json",
+                      f"results/primitives/{robot}/taskbased/{broken}.json"]
+    return files
+
+
+rule convergence:
+    input:
+        convergence_inputs,
+    output:
+        png=report("results/figures/convergence.png", caption=caption("convergence"), category="Supplementary"),
+        pdf="results/figures/convergence.pdf",
+    params:
+        code=FIGURE_CODE,
+    log:
+        "results/logs/convergence.log",
+    shell:
+        "{PY} -m modexp figure convergence --primitives {input} --out {output.png} > {log} 2>&1"
+
+
 rule figures:
     input:
         "results/figures/fig07.png",
@@ -119,3 +146,4 @@ rule figures:
         "results/figures/fig09.png",
         "results/figures/fig10.png",
         "results/figures/fig11.png" if FIG11 else [],
+        "results/figures/convergence.png",

@@ -170,5 +170,6 @@ properties:
         propertyNames: {$ref: "#/definitions/name"}
         additionalProperties: {type: string}
         default: {}
+      convergence: {type: integer, minimum: 0, default: 3}
     default: {}
 required: [robots, scene]
