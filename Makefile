@@ -3,7 +3,8 @@
 PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
-CORES ?= 2
+# every core by default (each job takes `threads` of them); `make study CORES=4` to limit it
+CORES ?= all
 
 .PHONY: install study quick smoke test clean
 

@@ -10,6 +10,12 @@ configfile: os.path.join(workflow.basedir, "config/config.yaml")
 
 
 include: "workflow/rules/common.smk"
+
+
+wildcard_constraints:
+    robot="[a-z0-9_]+",
+    broken="none|[0-9]+(-[0-9]+)*",
+
 include: "workflow/rules/model.smk"
 include: "workflow/rules/learn.smk"
 include: "workflow/rules/evaluate.smk"

@@ -123,3 +123,11 @@ def test_changing_the_taskbased_learner_reruns_only_strategy_m(smoke_study, tmp_
     jobs = planned(run)
     assert jobs["taskbased"] >= 1 and "predefined" not in jobs and "adapted" not in jobs
     assert "strategy=r" not in run.stdout and "strategy=a" not in run.stdout
+
+
+def test_lint_is_clean_but_for_the_environment_lint_kept_on_purpose():
+    """Every rule but lacks a conda environment or container (explained in workflow/rules/common.smk)."""
+    run = subprocess.run([sys.executable, "-m", "snakemake", "--lint", "--snakefile", str(ROOT / "Snakefile")],
+                         capture_output=True, text=True, cwd=ROOT)
+    lints = [line.strip() for line in (run.stdout + run.stderr).splitlines() if line.startswith("    * ")]
+    assert lints and set(lints) == {"* Specify a conda environment or container for each rule.:"}

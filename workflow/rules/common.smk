@@ -16,7 +16,12 @@ try:
 except ConfigError as err:
     raise WorkflowError(f"config: {err}")
 
-PY = sys.executable  # the interpreter that runs Snakemake has modexp installed
+# The rules call the `modexp` command of the environment that runs Snakemake (it has modexp
+# installed), on a cluster node too, where each job's Snakemake reads this file again.
+shell.prefix(f'set -euo pipefail; export PATH="{os.path.dirname(sys.executable)}:$PATH"; ')
+# `snakemake --lint` asks each rule for a conda environment or container, and that lint is kept on purpose.
+# The software is the project's virtual environment (pyproject.toml, `make install`); the
+# package registries it installs from are all this project's machines reach.
 STUDY = config["robots"]
 MODELLED = study_robots(config)
 
@@ -33,11 +38,6 @@ def settings(*sections, **parts):
     return json.dumps(chosen, sort_keys=True)
 
 
-wildcard_constraints:
-    robot="[a-z0-9_]+",
-    broken="none|[0-9]+(-[0-9]+)*",
-
-
 def study_sets(robot):
     """The failure sets of a study robot: every combination per level, or the config's seeded
     sample. The figures' example sets are built on demand and stay out of the tables."""
@@ -46,8 +46,46 @@ def study_sets(robot):
 
 
 SETS = {robot: study_sets(robot) for robot in STUDY}
+# Fig. 8 examples and Fig. 11 rows follow the failure study (modexp.config.study_robots).
+FIG11 = {robot: broken for robot, broken in config["figures"]["fig11"].items() if robot in STUDY}
+EXAMPLES = [(robot, broken) for robot, sets in config["rrt"]["examples"].items() if robot in STUDY for broken in sets]
 
 
 def per_set(pattern, strategies=("r", "a", "m")):
     """`pattern` expanded over every study robot, its failure sets and the strategies."""
     return [pattern.format(robot=r, broken=b, strategy=s) for r in STUDY for b in SETS[r] for s in strategies]
+
+
+def strategy_primitives(wildcards):
+    """r: the healthy predefined primitives; a: adapted to the failure; m: task-based for it."""
+    if wildcards.strategy == "r":
+        return f"results/primitives/{wildcards.robot}/predefined.json"
+    kind = {"a": "adapted", "m": "taskbased"}[wildcards.strategy]
+    return f"results/primitives/{wildcards.robot}/{kind}/{wildcards.broken}.json"
+
+
+def caption(name):
+    return os.path.join(workflow.basedir, "workflow/report", f"{name}.rst")
+
+
+def fig11_inputs(wildcards):
+    files = []
+    for robot, broken in FIG11.items():
+        files += [f"results/primitives/{robot}/predefined.json",
+                  f"results/primitives/{robot}/executed/r/{broken}.json",
+                  f"results/primitives/{robot}/adapted/{broken}.json",
+                  f"results/primitives/{robot}/taskbased/{broken}.json"]
+    return files
+
+
+def convergence_inputs(wildcards):
+    """Per study robot: the healthy robot's predefined and task-based learning, then the first
+    `figures.convergence` failing sets' adapted and task-based learning."""
+    files = []
+    for robot in STUDY:
+        failing = [b for b in SETS[robot] if b != "none"][: config["figures"]["convergence"]]
+        files += [f"results/primitives/{robot}/predefined.json", f"results/primitives/{robot}/taskbased/none.json"]
+        for broken in failing:
+            files += [f"results/primitives/{robot}/adapted/{broken}.json",
+                      f"results/primitives/{robot}/taskbased/{broken}.json"]
+    return files

@@ -7,14 +7,6 @@ EXECUTE_SETTINGS = ("seed", "module", "cpg")
 RUN_PARTS = {"primitives": ("virtual_goal",), "rrt": tuple(k for k in config["rrt"] if k != "examples")}
 
 
-def strategy_primitives(wildcards):
-    """r: the healthy predefined primitives; a: adapted to the failure; m: task-based for it."""
-    if wildcards.strategy == "r":
-        return f"results/primitives/{wildcards.robot}/predefined.json"
-    kind = {"a": "adapted", "m": "taskbased"}[wildcards.strategy]
-    return f"results/primitives/{wildcards.robot}/{kind}/{wildcards.broken}.json"
-
-
 rule evaluate:
     input:
         model="results/models/{robot}.xml",
@@ -33,7 +25,7 @@ rule evaluate:
     benchmark:
         "results/benchmarks/evaluate/{robot}/{strategy}/{broken}.tsv"
     shell:
-        "{PY} -m modexp evaluate --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
+        "modexp evaluate --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
         " --strategy {wildcards.strategy} --primitives {input.primitives} --settings {params.settings:q}"
         " --threads {threads} --out {output.trials} --details {output.details} 2> {log}"
 
@@ -52,7 +44,7 @@ rule execute:
     log:
         "results/logs/execute/{robot}/{strategy}/{broken}.log",
     shell:
-        "{PY} -m modexp execute --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
+        "modexp execute --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
         " --strategy {wildcards.strategy} --primitives {input.primitives} --settings {params.settings:q}"
         " --out {output} 2> {log}"
 

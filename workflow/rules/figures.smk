@@ -1,11 +1,5 @@
 # Stage 4: s-ratio tables, the paper's figures, and what the report shows.
-FIG11 = {robot: broken for robot, broken in config["figures"]["fig11"].items() if robot in STUDY}
 FIGURE_CODE = code_hash("figures")
-EXAMPLES = [(robot, broken) for robot, sets in config["rrt"]["examples"].items() if robot in STUDY for broken in sets]
-
-
-def caption(name):
-    return os.path.join(workflow.basedir, "workflow/report", f"{name}.rst")
 
 
 rule tables:
@@ -17,13 +11,13 @@ rule tables:
     output:
         sratio=report("results/tables/sratio.csv", caption=caption("sratio"), category="Tables"),
         summary=report("results/tables/summary.csv", caption=caption("summary"), category="Tables"),
-        fig10="results/tables/fig10.csv",
-        speed="results/tables/speed.csv",
-        trials="results/tables/trials.csv",
+        fig10=report("results/tables/fig10.csv", caption=caption("fig10_table"), category="Tables"),
+        speed=report("results/tables/speed.csv", caption=caption("speed"), category="Tables"),
+        trials=report("results/tables/trials.csv", caption=caption("trials"), category="Tables"),
     log:
         "results/logs/tables.log",
     shell:
-        "{PY} -m modexp tables --trials {input.trials} --details {input.details}"
+        "modexp tables --trials {input.trials} --details {input.details}"
         " --out-dir results/tables > {log} 2>&1"
 
 
@@ -38,7 +32,7 @@ rule fig07:
     log:
         "results/logs/fig07.log",
     shell:
-        "{PY} -m modexp figure fig07 --robots {input} --out {output.png} > {log} 2>&1"
+        "modexp figure fig07 --robots {input} --out {output.png} > {log} 2>&1"
 
 
 rule fig08:
@@ -53,7 +47,7 @@ rule fig08:
     log:
         "results/logs/fig08_{robot}_{broken}.log",
     shell:
-        "{PY} -m modexp figure fig08 --details {input} --robot {wildcards.robot} --broken {wildcards.broken}"
+        "modexp figure fig08 --details {input} --robot {wildcards.robot} --broken {wildcards.broken}"
         " --settings {params.settings:q} --out {output.png} > {log} 2>&1"
 
 
@@ -68,7 +62,7 @@ rule fig09:
     log:
         "results/logs/fig09.log",
     shell:
-        "{PY} -m modexp figure fig09 --table {input} --out {output.png} > {log} 2>&1"
+        "modexp figure fig09 --table {input} --out {output.png} > {log} 2>&1"
 
 
 rule fig10:
@@ -82,17 +76,7 @@ rule fig10:
     log:
         "results/logs/fig10.log",
     shell:
-        "{PY} -m modexp figure fig10 --table {input} --out {output.png} > {log} 2>&1"
-
-
-def fig11_inputs(wildcards):
-    files = []
-    for robot, broken in FIG11.items():
-        files += [f"results/primitives/{robot}/predefined.json",
-                  f"results/primitives/{robot}/executed/r/{broken}.json",
-                  f"results/primitives/{robot}/adapted/{broken}.json",
-                  f"results/primitives/{robot}/taskbased/{broken}.json"]
-    return files
+        "modexp figure fig10 --table {input} --out {output.png} > {log} 2>&1"
 
 
 rule fig11:
@@ -108,21 +92,8 @@ rule fig11:
     log:
         "results/logs/fig11.log",
     shell:
-        "{PY} -m modexp figure fig11 --robots {input.robots} --sets {params.sets} --primitives {input.primitives}"
+        "modexp figure fig11 --robots {input.robots} --sets {params.sets} --primitives {input.primitives}"
         " --out {output.png} > {log} 2>&1"
-
-
-def convergence_inputs(wildcards):
-    """Per study robot: the healthy robot's predefined and task-based learning, then the first
-    `figures.convergence` failing sets' adapted and task-based learning."""
-    files = []
-    for robot in STUDY:
-        failing = [b for b in SETS[robot] if b != "none"][: config["figures"]["convergence"]]
-        files += [f"results/primitives/{robot}/predefined.json", f"results/primitives/{robot}/taskbased/none.json"]
-        for broken in failing:
-            files += [f"results/primitives/{robot}/adapted/{broken}.json",
-                      f"results/primitives/{robot}/taskbased/{broken}.json"]
-    return files
 
 
 rule convergence:
@@ -136,7 +107,7 @@ rule convergence:
     log:
         "results/logs/convergence.log",
     shell:
-        "{PY} -m modexp figure convergence --primitives {input} --out {output.png} > {log} 2>&1"
+        "modexp figure convergence --primitives {input} --out {output.png} > {log} 2>&1"
 
 
 rule figures:

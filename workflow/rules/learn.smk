@@ -19,7 +19,7 @@ rule predefined:
     benchmark:
         "results/benchmarks/predefined/{robot}.tsv"
     shell:
-        "{PY} -m modexp predefined --model {input.model} --robot {wildcards.robot}"
+        "modexp predefined --model {input.model} --robot {wildcards.robot}"
         " --settings {params.settings:q} --threads {threads} --out {output} 2> {log}"
 
 
@@ -38,7 +38,7 @@ rule adapted:
     benchmark:
         "results/benchmarks/adapted/{robot}/{broken}.tsv"
     shell:
-        "{PY} -m modexp adapted --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
+        "modexp adapted --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
         " --start {input.start} --settings {params.settings:q} --threads {threads} --out {output} 2> {log}"
 
 
@@ -56,7 +56,7 @@ rule taskbased:
     benchmark:
         "results/benchmarks/taskbased/{robot}/{broken}.tsv"
     shell:
-        "{PY} -m modexp taskbased --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
+        "modexp taskbased --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
         " --settings {params.settings:q} --threads {threads} --out {output} 2> {log}"
 
 

@@ -13,7 +13,7 @@ rule model:
     log:
         "results/logs/model/{robot}.log",
     shell:
-        "{PY} -m modexp model --robot {input.robot} --settings {params.settings:q}"
+        "modexp model --robot {input.robot} --settings {params.settings:q}"
         " --xml {output.xml} --schematic {output.schematic} > {log} 2>&1"
 
 
