@@ -31,7 +31,7 @@ from snakemake.exceptions import WorkflowError
 from modexp.config import ConfigError, load, robot_path
 from modexp.evaluation import evaluate
 from modexp.failure import Failure
-from modexp.io import read_json
+from modexp.io import InputError, read_json
 from modexp.primitive import Learner
 from modexp.robot import load_robot
 
@@ -72,11 +72,12 @@ def main(argv=None) -> int:
         if args.runs is not None:
             variant["rrt"] = dict(variant.get("rrt") or {}, runs=args.runs)
         config = load(ROOT, *args.configfile, variant)
-        primitives = {robot: read_json(ROOT / args.primitives / robot / "predefined.json") for robot in args.robots}
+        primitives = {robot: read_json(ROOT / args.primitives / robot / "predefined.json", "primitives")
+                      for robot in args.robots}
         for robot, made in primitives.items():
             if made.get("robot") != robot or made.get("kind") != "predefined" or made.get("failure") != "none":
                 raise ConfigError(f"{robot}: {args.primitives}/{robot}/predefined.json holds no healthy predefined primitives of {robot}")
-    except (json.JSONDecodeError, ConfigError, WorkflowError, OSError, TypeError) as err:
+    except (json.JSONDecodeError, ConfigError, InputError, WorkflowError, OSError, TypeError) as err:
         sys.exit("calibrate_scene: " + " ".join(str(err).splitlines()[:2]))
     tables = Parallel(n_jobs=len(primitives))(delayed(healthy_runs)(config, r, p) for r, p in primitives.items())
     print(f"variant {json.dumps(variant)}")

@@ -4,6 +4,7 @@ import json
 import subprocess
 import sys
 
+import pytest
 import yaml
 
 from conftest import ROOT
@@ -59,3 +60,31 @@ def test_same_seed_same_results_at_one_and_two_threads(tmp_path, smoke_config):
         assert run.returncode == 0, run.stderr
         outputs[threads] = [path.read_bytes() for path in (learned, trials, tmp_path / f"details{threads}.json")]
     assert outputs[1] == outputs[2]  # byte-identical: no timings in results
+
+
+@pytest.mark.parametrize("content,problem", [
+    ("truncate", "not valid JSON"),
+    ("{}", "not a primitives file ('kind' is a required property"),
+    ("[1, 2]", "not a primitives file ([1, 2] is not of type 'object'"),
+    ("wrong robot", "do not fit a robot of 9 modules"),
+])
+def test_corrupted_intermediate_file_is_named_with_the_way_out(tmp_path, smoke_config, content, problem):
+    from modexp.model import model_xml
+    from modexp.robot import load_robot
+
+    model = tmp_path / "quadropod.xml"
+    model.write_text(model_xml(load_robot(ROOT / "config/robots/quadropod.yaml"), smoke_config))
+    good = {"kind": "predefined", "failure": "none", "robot": "quadropod", "history": [[1.0]], "simulations": 1,
+            "primitives": [{"name": "left", "params": [[0.1, 0.0, 1.0, 0.0]] * 14, "cost": 1.0, "feasible": True,
+                            "reason": "feasible", "end_pose": {"x": 0, "y": 0, "z": 0, "yaw": 0}, "displacement": 0,
+                            "trajectory": [[0, 0]]}]}
+    primitives = tmp_path / "predefined.json"
+    text = {"truncate": json.dumps(good)[:300], "wrong robot": json.dumps(good)}.get(content, content)
+    primitives.write_text(text)
+    settings = json.dumps({k: smoke_config[k] for k in ("seed", "module", "cpg", "primitives", "rrt", "scene")})
+    run = modexp("evaluate", "--model", model, "--robot", "quadropod", "--strategy", "r", "--primitives", primitives,
+                 "--settings", settings, "--out", tmp_path / "t.csv", "--details", tmp_path / "t.json")
+    assert run.returncode == 2 and "Traceback" not in run.stderr
+    line, = run.stderr.strip().splitlines()[-1:]
+    assert str(primitives) in line and problem in line and "remove it and rerun Snakemake" in line
+    assert not (tmp_path / "t.csv").exists() and not (tmp_path / "t.json").exists()

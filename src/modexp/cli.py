@@ -54,8 +54,8 @@ def _open(args):
 
 
 def _learn(args, kind: str) -> None:
-    from .io import read_json, write_json
-    from .primitive import learn_predefined, learn_taskbased, parameters, seed_for
+    from .io import write_json
+    from .primitive import learn_predefined, learn_taskbased, seed_for
 
     learner, failure = _open(args)
     settings = learner.settings
@@ -63,7 +63,7 @@ def _learn(args, kind: str) -> None:
     if kind == "predefined":
         result = learn_predefined(learner, failure, seed)
     elif kind == "adapted":
-        result = learn_predefined(learner, failure, seed, start=parameters(read_json(args.start), learner.m))
+        result = learn_predefined(learner, failure, seed, start=_parameters(args.start, learner))
         result["kind"] = "adapted"
     else:
         result = learn_taskbased(learner, failure, seed)
@@ -72,12 +72,41 @@ def _learn(args, kind: str) -> None:
     write_json(args.out, result)
 
 
+def _parameters(path, learner):
+    """The x^p rows of a checked primitives file, refused with its name if they do not fit the robot."""
+    from .io import RECOVER, InputError, read_json
+    from .primitive import parameters
+
+    try:
+        return parameters(read_json(path, "primitives"), learner.m)
+    except ValueError as err:
+        raise InputError(f"{path}: {err}; {RECOVER}") from None
+
+
+def _trials(path):
+    """One evaluate job's trial table, refused with its name if it is not one."""
+    import pandas as pd
+
+    from .evaluation import TRIAL_COLUMNS
+    from .io import RECOVER, InputError
+
+    try:
+        table = pd.read_csv(path, dtype={"broken": str})
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as err:
+        raise InputError(f"{path}: not a trial table ({err}); {RECOVER}") from None
+    missing = [c for c in TRIAL_COLUMNS if c not in table.columns]
+    if missing or table.empty:
+        raise InputError(f"{path}: not a trial table (no rows or missing columns {missing}); {RECOVER}")
+    return table
+
+
 def cmd_evaluate(args) -> None:
     from .evaluation import evaluate, execute
     from .io import atomic_path, read_json, write_json
 
     learner, failure = _open(args)
-    primitives = read_json(args.primitives)
+    primitives = read_json(args.primitives, "primitives")
+    _parameters(args.primitives, learner)
     trials, plans, tree = evaluate(learner, primitives, failure, args.robot, args.strategy)
     executed = execute(learner, primitives, failure)
     learner.sim.close()
@@ -93,7 +122,8 @@ def cmd_execute(args) -> None:
     from .io import read_json, write_json
 
     learner, failure = _open(args)
-    primitives = read_json(args.primitives)
+    primitives = read_json(args.primitives, "primitives")
+    _parameters(args.primitives, learner)
     executed = execute(learner, primitives, failure)
     learner.sim.close()
     write_json(args.out, {"robot": args.robot, "strategy": args.strategy, "broken": failure.name, "primitives": executed})
@@ -105,9 +135,9 @@ def cmd_tables(args) -> None:
     from . import sratio
     from .io import atomic_path, read_json
 
-    trials = pd.concat([pd.read_csv(path, dtype={"broken": str}) for path in args.trials], ignore_index=True)
+    trials = pd.concat([_trials(path) for path in args.trials], ignore_index=True)
     table = sratio.sratio(trials)
-    speed = sratio.speeds([read_json(path) for path in args.details])
+    speed = sratio.speeds([read_json(path, "trials") for path in args.details])
     tables = {"sratio": table, "summary": sratio.summary(table, speed), "fig10": sratio.curve(table), "speed": speed,
               "trials": trials}
     for name, frame in tables.items():
@@ -124,7 +154,7 @@ def cmd_figure(args) -> None:
     if args.name == "fig07":
         figures.fig07_gallery({path: load_robot(path) for path in args.robots}, args.out)
     elif args.name == "fig08":
-        details = [read_json(p) for p in args.details]
+        details = [read_json(p, "trials") for p in args.details]
         trees = {d["strategy"]: d["tree"] for d in details}
         settings = _settings(args.settings)
         figures.fig08_trees(trees, args.robot, args.broken, settings["scene"], settings["rrt"]["d_goal"], args.out)
@@ -138,11 +168,13 @@ def cmd_figure(args) -> None:
         files = iter(args.primitives)  # per row: healthy predefined, r executed, adapted, task-based
         rows = []
         for robot_path, broken in zip(args.robots, args.sets):
-            panels = {key: read_json(next(files))["primitives"] for key in ("healthy", "r", "a", "m")}
+            panels = {key: read_json(next(files), schema)["primitives"]
+                      for key, schema in (("healthy", "primitives"), ("r", "executed"), ("a", "primitives"),
+                                          ("m", "primitives"))}
             rows.append(dict(panels, robot=load_robot(robot_path), broken=broken))
         figures.fig11_primitives(rows, args.out)
     elif args.name == "convergence":
-        figures.convergence([read_json(path) for path in args.primitives], args.out)
+        figures.convergence([read_json(path, "primitives") for path in args.primitives], args.out)
 
 
 def _run_args(p, what: str) -> None:

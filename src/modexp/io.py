@@ -1,4 +1,5 @@
-"""Atomic outputs: a killed job never leaves a half-written file that Snakemake would trust."""
+"""Atomic outputs: a killed job never leaves a half-written file that Snakemake would trust.
+Checked inputs: a stage that reads a broken intermediate file names it and how to recover."""
 
 from __future__ import annotations
 
@@ -50,8 +51,31 @@ def write_json(path: str | Path, data) -> None:
         tmp.write_text(json.dumps(_plain(data), indent=1))
 
 
-def read_json(path: str | Path):
-    return json.loads(Path(path).read_text())
+RECOVER = "remove it and rerun Snakemake, which rebuilds it"
+
+
+class InputError(ValueError):
+    """An input file that a stage cannot use; the message names the file and the way out."""
+
+
+def read_json(path: str | Path, schema: str | None = None):
+    """The JSON in `path`, checked against one of modexp.schemas.SCHEMAS when `schema` is named."""
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text())
+    except json.JSONDecodeError as err:
+        raise InputError(f"{path}: not valid JSON ({err}); {RECOVER}") from None
+    if schema is not None:
+        from jsonschema import Draft7Validator
+        from jsonschema.exceptions import best_match
+
+        from .schemas import SCHEMAS
+
+        error = best_match(Draft7Validator(SCHEMAS[schema]).iter_errors(data))
+        if error is not None:
+            where = "/".join(map(str, error.absolute_path)) or "the top level"
+            raise InputError(f"{path}: not a {schema} file ({error.message} at {where}); {RECOVER}")
+    return data
 
 
 def write_text(path: str | Path, text: str) -> None:
