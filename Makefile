@@ -1,10 +1,17 @@
 # The two commands of the README: `make study` and `make test`. Each creates the virtual
 # environment on first use and installs modexp with everything it needs.
+#   make study CONFIG="config/quick.yaml my.yaml"   overlays, checked first (file and line named)
+#   make study CORES=4                              limit the cores (default: every core)
 PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
-# every core by default (each job takes `threads` of them); `make study CORES=4` to limit it
 CORES ?= all
+CONFIG ?=
+CONFIGFILES = $(if $(strip $(CONFIG)),--configfile $(CONFIG))
+# A run killed by a signal or a power loss leaves Snakemake's lock behind; unlocking is safe
+# when no Snakemake runs on this machine (the [b] keeps pgrep from matching this shell).
+RECOVER = $(BIN)/modexp config $(CONFIG) && \
+	{ pgrep -f '[b]in/snakemake' >/dev/null || $(BIN)/snakemake --unlock $(CONFIGFILES) >/dev/null 2>&1 || true; }
 
 .PHONY: install study quick smoke test clean
 
@@ -16,14 +23,15 @@ $(BIN)/.installed: pyproject.toml
 
 install: $(BIN)/.installed
 
-study: install          ## the paper's full study (config/config.yaml)
-	$(BIN)/snakemake --cores $(CORES)
+study: install          ## the paper's full study (config/config.yaml and the CONFIG overlays)
+	$(RECOVER)
+	$(BIN)/snakemake --cores $(CORES) $(CONFIGFILES)
 
-quick: install          ## the quick study, about 35 minutes on 2 cores
-	$(BIN)/snakemake --cores $(CORES) --configfile config/quick.yaml
+quick: CONFIG = config/quick.yaml
+quick: study            ## the quick study, about 35 minutes on 2 cores
 
-smoke: install          ## every stage on a tiny budget, a few minutes
-	$(BIN)/snakemake --cores $(CORES) --configfile config/smoke.yaml
+smoke: CONFIG = config/smoke.yaml
+smoke: study            ## every stage on a tiny budget, a few minutes
 
 test: install           ## the test suite
 	$(BIN)/python -m pytest -q

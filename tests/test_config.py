@@ -75,3 +75,31 @@ def test_negative_particle_count_stops_snakemake_before_any_job(tmp_path):
     out = run.stdout + run.stderr
     assert "particles" in out and "-5" in out
     assert not (tmp_path / "results").exists()
+
+
+@pytest.mark.parametrize("text,message", [
+    ("pso: {particles: 3\n  iterations: [\n", "line 2, column 13: not valid YAML"),
+    (None, "No such file or directory"),
+    ("- 1\n- 2\n", "a config file holds a mapping of sections"),
+    ("psoo: {particles: 3}\n", "'psoo' was unexpected); expected one of: seed, robots"),
+    ("pso: {particles: -5}\n", "pso.particles: -5 is less than the minimum of 1"),
+])
+def test_overlay_mistakes_are_one_line_naming_the_file(tmp_path, text, message):
+    overlay = tmp_path / "overlay.yaml"
+    if text is not None:
+        overlay.write_text(text)
+    run = subprocess.run([sys.executable, "-m", "modexp", "config", str(overlay)], capture_output=True, text=True,
+                         cwd=ROOT)
+    assert run.returncode == 2 and run.stdout == ""
+    assert run.stderr.count("\n") == 1 and str(overlay) in run.stderr and message in run.stderr
+
+
+def test_misspelled_key_stops_snakemake_in_a_few_lines(tmp_path):
+    overlay = tmp_path / "typo.yaml"
+    overlay.write_text("psoo: {particles: 3}\n")
+    run = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--configfile", str(overlay), "--directory",
+                          str(tmp_path), "--snakefile", str(ROOT / "Snakefile")], capture_output=True, text=True,
+                         cwd=ROOT)
+    out = run.stdout + run.stderr
+    assert run.returncode != 0 and "'psoo' was unexpected); expected one of" in out
+    assert len(out.splitlines()) < 15

@@ -177,6 +177,16 @@ def cmd_figure(args) -> None:
         figures.convergence([read_json(path, "primitives") for path in args.primitives], args.out)
 
 
+def cmd_config(args) -> None:
+    """Check config files as the workflow reads them, with the file, line or key in one line."""
+    from pathlib import Path
+
+    from .config import load
+
+    config = load(Path.cwd(), *[Path(f).resolve() for f in args.files])
+    print(f"config OK: robots {config['robots']}, failure levels {config['failures']['levels']}")
+
+
 def _run_args(p, what: str) -> None:
     p.add_argument("--model", required=True, help="MJCF from the model stage")
     p.add_argument("--robot", required=True, help="robot name (part of the seed)")
@@ -213,6 +223,9 @@ def parser() -> argparse.ArgumentParser:
         if name == "evaluate":
             p.add_argument("--details", required=True, help="output JSON: plans, run 0's tree, executed primitives")
         p.set_defaults(func=func)
+    p = sub.add_parser("config", help="check config overlays as the workflow would read them (run in the workflow's root)")
+    p.add_argument("files", nargs="*", help="overlays on config/config.yaml, in Snakemake's --configfile order")
+    p.set_defaults(func=cmd_config)
     p = sub.add_parser("tables", help="s-ratio, summary, Fig. 10 and speed tables from the trials")
     p.add_argument("--trials", nargs="+", required=True, help="trial CSVs of the evaluate stage")
     p.add_argument("--details", nargs="+", required=True, help="their JSON details (executed primitives)")
@@ -239,7 +252,7 @@ def main(argv=None) -> int:
     args = parser().parse_args(argv)
     try:
         args.func(args)
-    except (RobotError, ValueError, OSError) as err:
+    except (RobotError, ValueError, OSError) as err:  # ConfigError and InputError are ValueErrors
         print(f"modexp {args.command}: {err}", file=sys.stderr)
         return 2
     except KeyError as err:

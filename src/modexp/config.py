@@ -36,6 +36,42 @@ def study_robots(config: dict) -> list[str]:
     return list(dict.fromkeys(list(config["robots"]) + list(config["gallery"])))
 
 
+def schema_problem(config: dict, schema_path) -> str | None:
+    """The config's first schema violation in one line, naming the key and what is expected
+    (Snakemake's own message prints the whole schema), or None."""
+    from jsonschema import Draft7Validator
+    from jsonschema.exceptions import best_match
+
+    schema = yaml.safe_load(Path(schema_path).read_text())
+    error = best_match(Draft7Validator(schema).iter_errors(config))
+    if error is None:
+        return None
+    key = ".".join(map(str, error.absolute_path)) or "top level"
+    if error.validator == "additionalProperties":
+        allowed = ", ".join(error.schema.get("properties", {}))
+        return f"{key}: {error.message}; expected one of: {allowed}"
+    return f"{key}: {error.message}"
+
+
+def check_files(paths) -> dict:
+    """Config files as Snakemake would merge them, each checked on its own: a missing file, a
+    YAML error (with its line) or a file that is not a mapping is named in one line."""
+    config: dict = {}
+    for path in map(Path, paths):
+        try:
+            over = yaml.safe_load(path.read_text())
+        except OSError as err:
+            raise ConfigError(f"{path}: {err.strerror}") from None
+        except yaml.YAMLError as err:
+            mark = getattr(err, "problem_mark", None)
+            where = f" line {mark.line + 1}, column {mark.column + 1}:" if mark else ""
+            raise ConfigError(f"{path}:{where} not valid YAML ({getattr(err, 'problem', None) or err})") from None
+        if not isinstance(over, dict):
+            raise ConfigError(f"{path}: a config file holds a mapping of sections, not {type(over).__name__}")
+        config = merge(config, over)
+    return config
+
+
 def check(config: dict) -> dict[str, Robot]:
     """Raise ConfigError naming the key of the first problem; return the parsed robots."""
     for key in PARAMETERS:
@@ -86,17 +122,18 @@ def load(root: Path, *overlays) -> dict:
     from snakemake.utils import validate
 
     root = Path(root)
-    config = yaml.safe_load((root / "config/config.yaml").read_text())
+    files = [root / "config/config.yaml"] + [root / "config" / o for o in overlays if not isinstance(o, dict)]
+    config = check_files(files[:1])
+    named = iter(files[1:])
     for over in overlays:
-        if not isinstance(over, dict):
-            path = root / "config" / over
-            try:
-                over = yaml.safe_load(path.read_text()) or {}
-            except (OSError, yaml.YAMLError) as err:
-                raise ConfigError(f"{path}: {err}") from None
-            if not isinstance(over, dict):
-                raise ConfigError(f"{path}: a config file holds a mapping of sections")
-        config = merge(config, over)
+        source = "--set" if isinstance(over, dict) else next(named)
+        config = merge(config, over if isinstance(over, dict) else check_files([source]))
+        problem = schema_problem(config, root / SCHEMA)  # the first overlay that breaks the config is named
+        if problem:
+            raise ConfigError(f"{source}: {problem}")
+    problem = schema_problem(config, root / SCHEMA)
+    if problem:
+        raise ConfigError(problem)
     validate(config, str(root / SCHEMA))
     config["robot_dir"] = str(root / config["robot_dir"])
     check(config)

@@ -5,10 +5,12 @@ import sys
 from snakemake.utils import validate
 
 from modexp import failure
-from modexp.config import SCHEMA, ConfigError, check, robot_path, study_robots
+from modexp.config import SCHEMA, ConfigError, check, robot_path, schema_problem, study_robots
 from modexp.provenance import code_hash
 
-validate(config, os.path.join(workflow.basedir, SCHEMA))
+if problem := schema_problem(config, os.path.join(workflow.basedir, SCHEMA)):
+    raise WorkflowError(f"config: {problem}")
+validate(config, os.path.join(workflow.basedir, SCHEMA))  # fills in the defaults
 if not os.path.isabs(config["robot_dir"]):
     config["robot_dir"] = os.path.join(workflow.basedir, config["robot_dir"])
 try:
