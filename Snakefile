@@ -25,6 +25,25 @@ include: "workflow/rules/figures.smk"
 report: "workflow/report/workflow.rst"
 
 
+# Light rules run inside the main Snakemake process, also on a cluster: only the learning and
+# evaluation stages are worth a job of their own.
+localrules:
+    all,
+    models,
+    model,
+    learn,
+    trials,
+    execute,
+    tables,
+    figures,
+    fig07,
+    fig08,
+    fig09,
+    fig10,
+    fig11,
+    convergence,
+
+
 rule all:
     default_target: True
     input:
