@@ -131,3 +131,19 @@ def test_lint_is_clean_but_for_the_environment_lint_kept_on_purpose():
                          capture_output=True, text=True, cwd=ROOT)
     lints = [line.strip() for line in (run.stdout + run.stderr).splitlines() if line.startswith("    * ")]
     assert lints and set(lints) == {"* Specify a conda environment or container for each rule.:"}
+
+
+def test_every_result_file_is_byte_identical_at_one_and_two_threads(smoke_study, tmp_path):
+    """Results are pure functions of config, code and seed: no timings, no thread dependence."""
+    import hashlib
+
+    run = snakemake(tmp_path, "--config", "threads=1")
+    assert run.returncode == 0, run.stderr[-3000:]
+
+    def digests(root):
+        files = [p for d in ("primitives", "trials", "tables") for p in (root / "results" / d).rglob("*") if p.is_file()]
+        files += list((root / "results/models").glob("*.xml"))
+        return {str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest() for p in files}
+
+    one, two = digests(tmp_path), digests(smoke_study)
+    assert len(two) > 40 and one == two
