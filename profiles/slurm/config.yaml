@@ -1,18 +1,62 @@
-# Run the same workflow on a SLURM cluster through snakemake-executor-plugin-slurm:
-#   snakemake --workflow-profile profiles/slurm --configfile config/config.yaml
-# Set your account and partition below (or on the command line with --default-resources).
+# The workflow on a SLURM cluster through snakemake-executor-plugin-slurm (2.x), as shipped:
+#   export MODEXP_SLURM_PARTITION=<partition>  # optional: unset = the cluster's default partition
+#   export MODEXP_SLURM_ACCOUNT=<account>      # optional: only where the cluster wants an account
+#   .venv/bin/snakemake --workflow-profile profiles/slurm --configfile config/config.yaml
+# The two environment variables are the only settings a plain cluster needs; nothing here has to
+# be edited. Run Snakemake on a login node, from a virtual environment and a work directory that
+# every node sees at the same path (the jobs start the same .venv/bin/python in the same directory).
+# tests/slurm/run.sh runs the smoke study through this file on a real one-node cluster.
+#
+# The file is a YTE template (https://yte-template-engine.github.io): `?` values are Python.
+__use_yte__: true
+__definitions__:
+  - import os
+
 executor: slurm
-jobs: 200                       # jobs queued at once
+jobs: 200                       # SLURM jobs queued at once (the full study has 3,000)
 latency-wait: 60                # shared file systems can be slow to show outputs
 rerun-incomplete: true
-retries: 1                      # a preempted job is tried once more
+retries: 1                      # a preempted or failed job is tried once more
+show-failed-logs: true
+# Job status through squeue, which every cluster has: the plugin's default, sacct, needs
+# slurmdbd, and without it (AccountingStorageType=accounting_storage/none) Snakemake never sees
+# a job finish and waits for ever, silently. squeue shows a finished job for MinJobAge seconds
+# (SLURM's default 300). Where MinJobAge is under 3 x slurm-init-seconds-before-status-checks
+# (3 x 40 s) the plugin switches back to sacct by itself, which again needs slurmdbd.
+slurm-status-command: squeue
+
 default-resources:
-  slurm_account: "your_account"
-  slurm_partition: "your_partition"
-  runtime: 120                  # minutes per job; the heavy jobs are the learning and evaluation stages
-  mem_mb: 2000
-set-threads:                    # rollout threads per job = cpus per task
-  predefined: 4
-  adapted: 4
-  taskbased: 4
-  evaluate: 4
+  runtime: 60                   # minutes; the learning and evaluation jobs take under a minute
+  mem_mb: 1000
+  # MODEXP_SLURM_PARTITION unset: the plugin takes the partition sinfo marks as the default (*).
+  # repr: Snakemake reads a resource value as Python, and a partition may be called `all`.
+  ?if os.environ.get("MODEXP_SLURM_PARTITION"):
+    slurm_partition: ?repr(os.environ["MODEXP_SLURM_PARTITION"])
+  ?if os.environ.get("MODEXP_SLURM_ACCOUNT"):
+    slurm_account: ?repr(os.environ["MODEXP_SLURM_ACCOUNT"])
+
+# No account unless MODEXP_SLURM_ACCOUNT names one (clusters without accounting have none).
+# Plugin 2.8 ignores slurm-no-account and logs that it could not guess an account, then
+# submits without one; older plugin versions honour it.
+?if not os.environ.get("MODEXP_SLURM_ACCOUNT"):
+  slurm-no-account: true
+
+# Only the heavy rules become SLURM jobs (every other rule is a localrule, see the Snakefile).
+# Each asks for --cpus-per-task = its threads, the workflow's config key `threads` (2 by default,
+# config/config.yaml), so that a 2-CPU node runs it. On bigger nodes raise it for all four rules
+# with `--config threads=8` (or one rule: `--set-threads evaluate=8`), never above the CPUs of a
+# node of the partition: such a job pends for ever (squeue: Reason=PartitionConfig).
+# Memory: the smoke study's jobs peak at 150 MB (results/benchmarks, max_rss).
+set-resources:
+  predefined:
+    mem_mb: 1000
+    runtime: 60
+  adapted:
+    mem_mb: 1000
+    runtime: 60
+  taskbased:
+    mem_mb: 1000
+    runtime: 60
+  evaluate:
+    mem_mb: 1000
+    runtime: 60
