@@ -8,10 +8,9 @@ BIN := $(VENV)/bin
 CORES ?= all
 CONFIG ?=
 CONFIGFILES = $(if $(strip $(CONFIG)),--configfile $(CONFIG))
-# A run killed by a signal or a power loss leaves Snakemake's lock behind; unlocking is safe
-# when no Snakemake runs on this machine (the [b] keeps pgrep from matching this shell).
-RECOVER = $(BIN)/modexp config $(CONFIG) && \
-	{ pgrep -f '[b]in/snakemake' >/dev/null || $(BIN)/snakemake --unlock $(CONFIGFILES) >/dev/null 2>&1 || true; }
+# A run killed by a signal or a power loss leaves Snakemake's lock behind: removed when no
+# Snakemake runs in this directory (scripts/unlock_if_idle.py).
+RECOVER = $(BIN)/modexp config $(CONFIG) && $(BIN)/python scripts/unlock_if_idle.py $(CONFIG)
 
 .PHONY: install study quick smoke test clean
 
@@ -27,10 +26,10 @@ study: install          ## the paper's full study (config/config.yaml and the CO
 	$(RECOVER)
 	$(BIN)/snakemake --cores $(CORES) $(CONFIGFILES)
 
-quick: CONFIG = config/quick.yaml
+quick: override CONFIG := config/quick.yaml $(CONFIG)
 quick: study            ## the quick study, about 35 minutes on 2 cores
 
-smoke: CONFIG = config/smoke.yaml
+smoke: override CONFIG := config/smoke.yaml $(CONFIG)
 smoke: study            ## every stage on a tiny budget, a few minutes
 
 test: install           ## the test suite

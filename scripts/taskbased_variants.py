@@ -23,7 +23,7 @@ import numpy as np
 
 from modexp import failure as failures
 from modexp.config import ConfigError, load, robot_path
-from modexp.figures import end_point_hull
+from modexp.cost import end_point_hull
 from modexp.io import InputError, read_json
 from modexp.primitive import Learner, learn_taskbased, seed_for
 from modexp.robot import load_robot
@@ -38,8 +38,10 @@ def diagnose(config: dict, robot: str, broken: str, threads: int) -> dict:
         result = learn_taskbased(learner, failure, seed_for(config["seed"], robot, failure.name, "taskbased"))
     finally:
         learner.sim.close()
-    history = np.array(result["history"][0])
-    return {"hull": result["hull_area"], "growth_last_10": history[-1] / history[-11] - 1 if len(history) > 10 else None,
+    history = np.array(result["history"][0], dtype=float)
+    earlier = history[-11] if len(history) > 10 else np.nan
+    return {"hull": result["hull_area"] or 0.0,
+            "growth_last_10": history[-1] / earlier - 1 if earlier > 0 else np.nan,
             "infeasible_first": result["infeasible"][0], "infeasible_mean": float(np.mean(result["infeasible"])),
             "simulations": result["simulations"],
             "displacements": [round(p["displacement"], 2) for p in result["primitives"]]}
@@ -65,10 +67,10 @@ def main(argv=None) -> int:
     except (json.JSONDecodeError, ConfigError, InputError, OSError) as err:
         sys.exit("taskbased_variants: " + " ".join(str(err).splitlines()[:2]))
     print(f"{args.robot} {args.broken}: hull of the {name} end points: "
-          + (f"{reference:.2f}" if reference else f"(no {reference_file})"))
+          + (f"{reference:.2f}" if reference is not None else f"(no {reference_file})"))
     for variant, config in zip(variants, configs):
         d = diagnose(config, args.robot, args.broken, args.threads)
-        ratio = f"{d['hull'] / reference:.2f}" if reference else "-"
+        ratio = f"{d['hull'] / reference:.2f}" if reference else "-"  # none, or a hull of 0
         print(f"variant {json.dumps(variant)}: hull {d['hull']:.2f} (ratio {ratio}), growth over the last 10"
               f" iterations {100 * d['growth_last_10']:+.1f} %, infeasible {d['infeasible_first']:.2f} first /"
               f" {d['infeasible_mean']:.3f} mean, {d['simulations']} simulations, displacements {d['displacements']}")

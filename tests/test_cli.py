@@ -88,3 +88,16 @@ def test_corrupted_intermediate_file_is_named_with_the_way_out(tmp_path, smoke_c
     line, = run.stderr.strip().splitlines()[-1:]
     assert str(primitives) in line and problem in line and "remove it and rerun Snakemake" in line
     assert not (tmp_path / "t.csv").exists() and not (tmp_path / "t.json").exists()
+
+
+def test_corrupted_model_file_is_named_with_the_way_out(tmp_path, smoke_config):
+    from modexp.model import model_xml
+    from modexp.robot import load_robot
+
+    model = tmp_path / "quadropod.xml"
+    model.write_text(model_xml(load_robot(ROOT / "config/robots/quadropod.yaml"), smoke_config)[:2000])
+    settings = json.dumps({k: smoke_config[k] for k in ("seed", "module", "cpg", "pso", "primitives")})
+    run = modexp("predefined", "--model", model, "--robot", "quadropod", "--settings", settings, "--out", tmp_path / "p.json")
+    assert run.returncode == 2 and "Traceback" not in run.stderr
+    assert f"{model}: not a MuJoCo model" in run.stderr and "remove it and rerun Snakemake" in run.stderr
+    assert not (tmp_path / "p.json").exists()

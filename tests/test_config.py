@@ -59,10 +59,12 @@ def test_examples_and_rows_of_robots_outside_the_study_are_skipped(paper_config)
     check(config)
 
 
-def test_one_robot_overlay_runs_from_the_command_line():
+def test_one_robot_overlay_runs_from_the_command_line(tmp_path):
     run = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2", "--config", "robots=[lizard]",
-                          "--snakefile", str(ROOT / "Snakefile")], capture_output=True, text=True, cwd=ROOT)
+                          "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path)],
+                         capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 0, run.stderr[-2000:]
+    assert "results/primitives/lizard/taskbased/none.json" in run.stdout  # a plan was made
     assert "quadropod/" not in run.stdout.replace("models/quadropod", "")  # modelled for Fig. 7, never learned
 
 

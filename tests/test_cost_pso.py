@@ -92,29 +92,48 @@ def test_infeasible_particles_never_become_best():
     assert swarm.best[0] <= 0 and np.isfinite(swarm.best_cost)
 
 
-def square_hull(parts, iterations=60, seed=3):
-    """K = 4 points in [-1, 1]^2 spread by the hull cost: the optimum is the square's corners (area 4)."""
+def in_corner(p):
+    return p[0] < -0.5 and p[1] > 0.5
+
+
+def square_hull(parts, iterations=60, seed=3, feasible=lambda k, p: not in_corner(p)):
+    """K = 4 points in [-1, 1]^2 spread by the hull cost: the optimum is the square's corners (area 4),
+    here with the corner region x < -0.5, y > 0.5 infeasible: the best four points then span 3.5."""
     from modexp.pso import CooperativePSO
 
     lo, hi = np.full(2, -1.0), np.full(2, 1.0)
     rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(parts)]
-    swarm = CooperativePSO(lo, hi, parts, SETTINGS, rngs, lambda ends: -cost.hull_area([e for e in ends if e is not None]))
+    swarm = CooperativePSO(lo, hi, parts, SETTINGS, rngs, lambda ends: -cost.known_hull(ends))
+    n = SETTINGS["particles"]
     for _ in range(iterations):
         x = swarm.ask()
-        swarm.tell([p if p[0] > -0.99 or p[1] < 0.99 else None for p in x])  # one corner region is infeasible
+        swarm.tell([p if feasible(j // n, p) else None for j, p in enumerate(x)])
     return swarm
 
 
 def test_cooperative_pso_solves_the_hull_problem_and_is_seeded():
     swarm = square_hull(4)
-    # the corner (-1, 1) is infeasible, so the best hull stays just under 4
-    assert 3.9 < -swarm.best_cost <= 4.0
+    # the corner (-1, 1) is infeasible: the best quadrilateral swaps it for (-0.5, 1) or (-1, 0.5)
+    assert 3.49 < -swarm.best_cost <= 3.5 + 1e-9
+    assert not any(in_corner(p) for p in swarm.best)
     assert -swarm.best_cost == pytest.approx(cost.hull_area(swarm.best))  # best_cost is the context's hull
     assert all(np.diff(swarm.history) <= 0)  # the context only improves
     assert swarm.evaluations == 4 * SETTINGS["particles"] * 60
     again = square_hull(4)
     assert np.array_equal(swarm.best, again.best) and swarm.history == again.history
     assert not np.array_equal(swarm.best, square_hull(4, seed=4).best)
+
+
+def test_a_part_that_is_never_feasible_leaves_the_solution_infeasible():
+    swarm = square_hull(4, iterations=5, feasible=lambda k, p: k != 2)
+    assert swarm.history == [np.inf] * 5 and swarm.best_cost == np.inf
+
+
+def test_cooperative_pso_needs_one_generator_per_part():
+    from modexp.pso import CooperativePSO
+
+    with pytest.raises(ValueError, match="4 parts needs 4 random generators"):
+        CooperativePSO(np.zeros(2), np.ones(2), 4, SETTINGS, [np.random.default_rng(1)] * 2, cost.known_hull)
 
 
 def test_cooperative_pso_beats_one_swarm_in_the_joint_space():
@@ -131,7 +150,7 @@ def test_cooperative_pso_beats_one_swarm_in_the_joint_space():
 
     single = PSO(np.tile(lo, 4), np.tile(hi, 4), SETTINGS, np.random.default_rng(3))
     rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(3).spawn(4)]
-    split = CooperativePSO(lo, hi, 4, SETTINGS, rngs, lambda ends: -cost.hull_area([e for e in ends if e is not None]))
+    split = CooperativePSO(lo, hi, 4, SETTINGS, rngs, lambda ends: -cost.known_hull(ends))
     for _ in range(30):
         single.tell(np.array([-cost.hull_area([end(q) for q in p.reshape(4, d)]) for p in single.ask()]))
         split.tell([end(p) for p in split.ask()])

@@ -15,13 +15,17 @@ def test_taskbased_learners_spend_the_stated_simulations_and_are_seeded(quadropo
     settings["primitives"]["taskbased_learner"] = method
     learner = copy.copy(quadropod)
     learner.settings = settings
+    rollouts = []
+    simulate = learner.simulate
+    learner.simulate = lambda x, *a, **k: rollouts.append(len(x)) or simulate(x, *a, **k)  # count what ran
     K, pso = settings["primitives"]["taskbased"], settings["pso"]
     runs = [learn_taskbased(learner, Failure(), seed_for(1, "quadropod", "none", "taskbased")) for _ in range(2)]
     result = runs[0]
-    assert result["simulations"] == K * pso["particles"] * pso["iterations"] + K
+    assert result["simulations"] == K * pso["particles"] * pso["iterations"] + K == sum(rollouts) / 2
     assert result["learner"] == method and len(result["primitives"]) == K
     assert len(result["history"][0]) == len(result["infeasible"]) == pso["iterations"]
     assert all(0.0 <= share <= 1.0 for share in result["infeasible"])
-    assert np.all(np.diff(result["history"][0]) >= 0)  # the best hull never shrinks
+    history = result["history"][0]
+    assert all(b >= a for a, b in zip(history, history[1:]))  # the best hull never shrinks
     assert result["hull_area"] == pytest.approx(result["history"][0][-1])  # the final rollout is the best's
     assert runs[0] == runs[1]

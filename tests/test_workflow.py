@@ -47,7 +47,8 @@ def test_report_holds_every_figure(smoke_study):
     run = snakemake(smoke_study, "--report", "results/report.html")
     assert run.returncode == 0, run.stderr[-3000:]
     html = (smoke_study / "results/report.html").read_text(errors="ignore")
-    for name in ("fig07.png", "fig09.png", "fig10.png", "fig11.png", "convergence.png", "summary.csv"):
+    for name in ("fig07.png", "fig09.png", "fig10.png", "fig11.png", "convergence.png", "sratio.csv", "summary.csv",
+                 "fig10.csv", "speed.csv", "trials.csv"):
         assert name in html
 
 
@@ -141,9 +142,41 @@ def test_every_result_file_is_byte_identical_at_one_and_two_threads(smoke_study,
     assert run.returncode == 0, run.stderr[-3000:]
 
     def digests(root):
-        files = [p for d in ("primitives", "trials", "tables") for p in (root / "results" / d).rglob("*") if p.is_file()]
+        files = [p for d in ("primitives", "trials", "tables", "figures") for p in (root / "results" / d).rglob("*")
+                 if p.is_file()]
         files += list((root / "results/models").glob("*.xml"))
         return {str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest() for p in files}
 
     one, two = digests(tmp_path), digests(smoke_study)
-    assert len(two) > 40 and one == two
+    assert len(two) > 50 and any(name.endswith(".pdf") for name in two) and one == two
+
+
+def test_a_killed_run_leaves_a_lock_that_the_makefile_step_removes(tmp_path):
+    """After SIGKILL the next run stops with a LockException; scripts/unlock_if_idle.py (which the
+    Makefile targets run first) removes the lock, since no Snakemake runs there, and leaves a live one."""
+    import os
+    import signal
+    import time
+
+    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path),
+           "--configfile", str(ROOT / "config/smoke.yaml"), "--cores", "1"]
+    study = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    locks = tmp_path / ".snakemake/locks"
+    unlock = [sys.executable, str(ROOT / "scripts/unlock_if_idle.py"), "--directory", str(tmp_path),
+              str(ROOT / "config/smoke.yaml")]
+    try:
+        for _ in range(600):
+            if locks.is_dir() and any(locks.iterdir()):
+                break
+            time.sleep(0.1)
+        assert any(locks.iterdir())
+        live = subprocess.run(unlock, capture_output=True, text=True, cwd=ROOT)
+        assert "its lock stays" in live.stderr and any(locks.iterdir())
+    finally:
+        os.killpg(study.pid, signal.SIGKILL)
+        study.wait()
+    target = ["results/models/quadropod.xml"]
+    assert "LockException" in (subprocess.run(cmd + target, capture_output=True, text=True, cwd=ROOT).stderr)
+    run = subprocess.run(unlock, capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 0 and "removed the stale Snakemake lock" in run.stderr
+    assert subprocess.run(cmd + target, capture_output=True, text=True, cwd=ROOT).returncode == 0

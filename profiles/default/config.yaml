@@ -1,5 +1,5 @@
 # Default command-line settings, used whenever snakemake runs in this directory.
-cores: 2
+cores: all                      # every core; `--cores 4` limits it (each heavy job takes `threads`)
 printshellcmds: false
 rerun-incomplete: true
 keep-going: false

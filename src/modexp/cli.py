@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from pathlib import Path
 
 from .robot import RobotError, load_robot
 
@@ -48,14 +49,22 @@ def _open(args):
     from . import failure as failures
     from .primitive import Learner
 
+    from .io import RECOVER, InputError
+
     _logging()
-    learner = Learner.open(args.model, _settings(args.settings), args.threads)
+    settings = _settings(args.settings)
+    try:
+        learner = Learner.open(args.model, settings, args.threads)
+    except ValueError as err:  # MuJoCo's "XML Error" / parse error of a broken model file
+        if not Path(args.model).is_file():
+            raise OSError(f"{args.model}: no such model file") from None
+        raise InputError(f"{args.model}: not a MuJoCo model ({' '.join(str(err).split())}); {RECOVER}") from None
     return learner, failures.parse(args.broken, learner.m)
 
 
 def _learn(args, kind: str) -> None:
     from .io import write_json
-    from .primitive import learn_predefined, learn_taskbased, seed_for
+    from .primitive import learn_predefined, learn_taskbased, parameters, seed_for
 
     learner, failure = _open(args)
     settings = learner.settings
@@ -63,7 +72,7 @@ def _learn(args, kind: str) -> None:
     if kind == "predefined":
         result = learn_predefined(learner, failure, seed)
     elif kind == "adapted":
-        result = learn_predefined(learner, failure, seed, start=_parameters(args.start, learner))
+        result = learn_predefined(learner, failure, seed, start=parameters(_primitives(args.start, learner)))
         result["kind"] = "adapted"
     else:
         result = learn_taskbased(learner, failure, seed)
@@ -72,41 +81,25 @@ def _learn(args, kind: str) -> None:
     write_json(args.out, result)
 
 
-def _parameters(path, learner):
-    """The x^p rows of a checked primitives file, refused with its name if they do not fit the robot."""
+def _primitives(path, learner) -> dict:
+    """A checked primitives file whose x^p fit the robot; refused with its name otherwise."""
     from .io import RECOVER, InputError, read_json
     from .primitive import parameters
 
+    primitives = read_json(path, "primitives")
     try:
-        return parameters(read_json(path, "primitives"), learner.m)
+        parameters(primitives, learner.m)
     except ValueError as err:
         raise InputError(f"{path}: {err}; {RECOVER}") from None
-
-
-def _trials(path):
-    """One evaluate job's trial table, refused with its name if it is not one."""
-    import pandas as pd
-
-    from .evaluation import TRIAL_COLUMNS
-    from .io import RECOVER, InputError
-
-    try:
-        table = pd.read_csv(path, dtype={"broken": str})
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as err:
-        raise InputError(f"{path}: not a trial table ({err}); {RECOVER}") from None
-    missing = [c for c in TRIAL_COLUMNS if c not in table.columns]
-    if missing or table.empty:
-        raise InputError(f"{path}: not a trial table (no rows or missing columns {missing}); {RECOVER}")
-    return table
+    return primitives
 
 
 def cmd_evaluate(args) -> None:
     from .evaluation import evaluate, execute
-    from .io import atomic_path, read_json, write_json
+    from .io import atomic_path, write_json
 
     learner, failure = _open(args)
-    primitives = read_json(args.primitives, "primitives")
-    _parameters(args.primitives, learner)
+    primitives = _primitives(args.primitives, learner)
     trials, plans, tree = evaluate(learner, primitives, failure, args.robot, args.strategy)
     executed = execute(learner, primitives, failure)
     learner.sim.close()
@@ -119,11 +112,10 @@ def cmd_evaluate(args) -> None:
 
 def cmd_execute(args) -> None:
     from .evaluation import execute
-    from .io import read_json, write_json
+    from .io import write_json
 
     learner, failure = _open(args)
-    primitives = read_json(args.primitives, "primitives")
-    _parameters(args.primitives, learner)
+    primitives = _primitives(args.primitives, learner)
     executed = execute(learner, primitives, failure)
     learner.sim.close()
     write_json(args.out, {"robot": args.robot, "strategy": args.strategy, "broken": failure.name, "primitives": executed})
@@ -133,9 +125,10 @@ def cmd_tables(args) -> None:
     import pandas as pd
 
     from . import sratio
-    from .io import atomic_path, read_json
+    from .evaluation import TRIAL_COLUMNS
+    from .io import atomic_path, read_json, read_table
 
-    trials = pd.concat([_trials(path) for path in args.trials], ignore_index=True)
+    trials = pd.concat([read_table(path, TRIAL_COLUMNS) for path in args.trials], ignore_index=True)
     table = sratio.sratio(trials)
     speed = sratio.speeds([read_json(path, "trials") for path in args.details])
     tables = {"sratio": table, "summary": sratio.summary(table, speed), "fig10": sratio.curve(table), "speed": speed,
@@ -146,10 +139,8 @@ def cmd_tables(args) -> None:
 
 
 def cmd_figure(args) -> None:
-    import pandas as pd
-
     from . import figures
-    from .io import read_json
+    from .io import read_json, read_table
 
     if args.name == "fig07":
         figures.fig07_gallery({path: load_robot(path) for path in args.robots}, args.out)
@@ -159,9 +150,9 @@ def cmd_figure(args) -> None:
         settings = _settings(args.settings)
         figures.fig08_trees(trees, args.robot, args.broken, settings["scene"], settings["rrt"]["d_goal"], args.out)
     elif args.name == "fig09":
-        figures.fig09_speed(pd.read_csv(args.table, dtype={"broken": str}), args.out)
+        figures.fig09_speed(read_table(args.table, ["robot", "strategy", "level", "speed"]), args.out)
     elif args.name == "fig10":
-        figures.fig10_curves(pd.read_csv(args.table), args.out)
+        figures.fig10_curves(read_table(args.table, ["robot", "level", "strategy", "threshold", "percent"]), args.out)
     elif args.name == "fig11":
         if not len(args.robots) == len(args.sets) == len(args.primitives) // 4 or len(args.primitives) % 4:
             raise ValueError("fig11 needs, per robot, one failure set and four primitives files")
@@ -179,8 +170,6 @@ def cmd_figure(args) -> None:
 
 def cmd_config(args) -> None:
     """Check config files as the workflow reads them, with the file, line or key in one line."""
-    from pathlib import Path
-
     from .config import load
 
     config = load(Path.cwd(), *[Path(f).resolve() for f in args.files])

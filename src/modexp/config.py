@@ -66,6 +66,8 @@ def check_files(paths) -> dict:
             mark = getattr(err, "problem_mark", None)
             where = f" line {mark.line + 1}, column {mark.column + 1}:" if mark else ""
             raise ConfigError(f"{path}:{where} not valid YAML ({getattr(err, 'problem', None) or err})") from None
+        if over is None:
+            raise ConfigError(f"{path}: is empty; a config file holds a mapping of sections")
         if not isinstance(over, dict):
             raise ConfigError(f"{path}: a config file holds a mapping of sections, not {type(over).__name__}")
         config = merge(config, over)
@@ -128,13 +130,13 @@ def load(root: Path, *overlays) -> dict:
     for over in overlays:
         source = "--set" if isinstance(over, dict) else next(named)
         config = merge(config, over if isinstance(over, dict) else check_files([source]))
-        problem = schema_problem(config, root / SCHEMA)  # the first overlay that breaks the config is named
+        problem = schema_problem(config, root / SCHEMA)  # after each overlay: the one that breaks it is named
         if problem:
             raise ConfigError(f"{source}: {problem}")
-    problem = schema_problem(config, root / SCHEMA)
+    problem = schema_problem(config, root / SCHEMA)  # the base alone, when there is no overlay
     if problem:
         raise ConfigError(problem)
-    validate(config, str(root / SCHEMA))
+    validate(config, str(root / SCHEMA))  # fills in the schema's defaults
     config["robot_dir"] = str(root / config["robot_dir"])
     check(config)
     return config

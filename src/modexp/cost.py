@@ -41,6 +41,18 @@ def hull_area(points) -> float:
         return 0.0
 
 
+def known_hull(end_points) -> float:
+    """The cooperative task-based score, maximised: the hull area of the end points known so
+    far (None: that primitive has none yet)."""
+    return hull_area([e for e in end_points if e is not None])
+
+
+def end_point_hull(primitives: list[dict]) -> float:
+    """Hull area of a primitives JSON's feasible end points: for predefined or adapted
+    primitives, a feasible answer to the task-based problem that its learner should match."""
+    return hull_area([[p["end_pose"]["x"], p["end_pose"]["y"]] for p in primitives if p["feasible"]])
+
+
 def taskbased(end_points, feasible) -> np.ndarray:
     """Hull area per candidate: end_points (batch, K, 2), feasible (batch, K); any infeasible -> worst."""
     return np.array([hull_area(pts) if ok.all() else WORST for pts, ok in zip(end_points, feasible)])

@@ -24,7 +24,7 @@ def save(fig, png: str | Path) -> None:
     png = Path(png)
     png.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(png, dpi=130)
-    fig.savefig(png.with_suffix(".pdf"))
+    fig.savefig(png.with_suffix(".pdf"), metadata={"CreationDate": None})  # the same bytes every run
     plt.close(fig)
 
 
@@ -159,12 +159,6 @@ def fig11_primitives(rows: list[dict], png) -> None:
     save(fig, png)
 
 
-def end_point_hull(primitives: list[dict]) -> float:
-    """Hull area of a primitive set's end points: for predefined ones, a feasible answer to
-    the task-based problem that the task-based learner should at least match."""
-    return cost.hull_area([[p["end_pose"]["x"], p["end_pose"]["y"]] for p in primitives if p["feasible"]])
-
-
 LEARNER_STYLES = {"cooperative": "-", "single": "--"}
 
 
@@ -183,14 +177,16 @@ def convergence(learned: list[dict], png) -> None:
                 it = np.arange(1, len(j["history"][0]) + 1)
                 share = j.get("infeasible", [])
                 if j["kind"] == "taskbased":
-                    style = LEARNER_STYLES[j.get("learner", "single")]
+                    learner = j.get("learner", "single")  # files older than the key: the single swarm
+                    style = LEARNER_STYLES[learner]
                     ax_row[0].plot(it, j["history"][0], style, color=colour, lw=1.3,
-                                   label=f"{broken} ({j.get('learner', 'single')})")
+                                   label=f"{broken} ({learner})")
                     if share:
                         ax_row[2].plot(it, share, style, color=colour, lw=1.0)
                 else:
-                    ax_row[0].axhline(end_point_hull(j["primitives"]), color=colour, ls=":", lw=1.0)
-                    ax_row[1].plot(it, np.mean(j["history"], axis=0), "-", color=colour, lw=1.3,
+                    ax_row[0].axhline(cost.end_point_hull(j["primitives"]), color=colour, ls=":", lw=1.0)
+                    history = np.array(j["history"], dtype=float)  # null (an infeasible best) -> nan
+                    ax_row[1].plot(it, np.nanmean(history, axis=0), "-", color=colour, lw=1.3,
                                    label=f"{broken} ({j['kind']})")
                     if share:
                         ax_row[2].plot(it, share, ":", color=colour, lw=1.0)

@@ -78,6 +78,20 @@ def read_json(path: str | Path, schema: str | None = None):
     return data
 
 
+def read_table(path: str | Path, columns):
+    """A CSV that a stage reads, with the `columns` it needs; refused with its name otherwise."""
+    import pandas as pd
+
+    try:
+        table = pd.read_csv(path, dtype={"broken": str})
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as err:
+        raise InputError(f"{path}: not a table ({err}); {RECOVER}") from None
+    missing = [c for c in columns if c not in table.columns]
+    if missing or table.empty:
+        raise InputError(f"{path}: no rows or missing columns {missing}; {RECOVER}")
+    return table
+
+
 def write_text(path: str | Path, text: str) -> None:
     with atomic_path(path) as tmp:
         tmp.write_text(text)

@@ -165,40 +165,39 @@ def _hull_cost(learner: Learner, outcome, batch: int) -> np.ndarray:
     return cost.taskbased(ends, outcome.feasible.reshape(batch, K))
 
 
-def _single_swarm(learner: Learner, failure: Failure, seed: np.random.SeedSequence, infeasible: list):
+def _single_swarm(learner: Learner, failure: Failure, seed: np.random.SeedSequence):
     """The paper's vector x^ = (x^1..x^K) as one swarm of `particles` in K x 4m dimensions."""
     K = learner.settings["primitives"]["taskbased"]
     pso = learner.settings["pso"]
     lo, hi = learner.bounds()
     swarm = PSO(np.tile(lo, K), np.tile(hi, K), pso, np.random.default_rng(seed))
+    infeasible = []
     for iteration in range(pso["iterations"]):
         x = swarm.ask()
         outcome = learner.simulate(x.reshape(-1, lo.size), failure)
         swarm.tell(-_hull_cost(learner, outcome, len(x)))
         infeasible.append(_infeasible_share(outcome))
         log.info("iteration %d/%d best hull area: %.3f", iteration + 1, pso["iterations"], -swarm.best_cost)
-    return swarm.best.reshape(K, lo.size), swarm.history, swarm.evaluations * K
+    return swarm.best.reshape(K, lo.size), swarm.history, infeasible, swarm.evaluations * K
 
 
-def _cooperative(learner: Learner, failure: Failure, seed: np.random.SeedSequence, infeasible: list):
+def _cooperative(learner: Learner, failure: Failure, seed: np.random.SeedSequence):
     """x^ = (x^1..x^K) split by primitive: one swarm of `particles` per primitive, each
     particle scored by the hull of its end point with the other primitives' best ones."""
     K = learner.settings["primitives"]["taskbased"]
     pso = learner.settings["pso"]
     lo, hi = learner.bounds()
 
-    def hull(ends):
-        return -cost.hull_area([e for e in ends if e is not None])
-
     rngs = [np.random.default_rng(s) for s in seed.spawn(K)]
-    swarm = CooperativePSO(lo, hi, K, pso, rngs, hull)
+    swarm = CooperativePSO(lo, hi, K, pso, rngs, lambda ends: -cost.known_hull(ends))
+    infeasible = []
     for iteration in range(pso["iterations"]):
         outcome = learner.simulate(swarm.ask(), failure)
         ends = outcome.pivot[:, -1, :2] / learner.size
         swarm.tell([end if ok else None for end, ok in zip(ends, outcome.feasible)])
         infeasible.append(_infeasible_share(outcome))
         log.info("iteration %d/%d best hull area: %.3f", iteration + 1, pso["iterations"], -swarm.best_cost)
-    return swarm.best, swarm.history, swarm.evaluations
+    return swarm.best, swarm.history, infeasible, swarm.evaluations
 
 
 TASKBASED_LEARNERS = {"cooperative": _cooperative, "single": _single_swarm}
@@ -209,8 +208,7 @@ def learn_taskbased(learner: Learner, failure: Failure, seed: np.random.SeedSequ
     the learner that `primitives.taskbased_learner` names."""
     K = learner.settings["primitives"]["taskbased"]
     method = learner.settings["primitives"]["taskbased_learner"]
-    infeasible: list[float] = []
-    best, history, simulations = TASKBASED_LEARNERS[method](learner, failure, seed, infeasible)
+    best, history, infeasible, simulations = TASKBASED_LEARNERS[method](learner, failure, seed)
     outcome = learner.simulate(best, failure)
     area = float(_hull_cost(learner, outcome, 1)[0])
     names = [f"task{k + 1}" for k in range(K)]

@@ -39,6 +39,12 @@ class PSO:
     def ask(self) -> np.ndarray:
         return self.x.copy()
 
+    def rescore(self, pbest_cost, best_cost: float) -> None:
+        """Replace the remembered costs, for a cost that changed since they were measured (a
+        cooperative swarm's context moved); positions and velocities stay."""
+        self.pbest_cost = np.asarray(pbest_cost, dtype=float)
+        self.best_cost = float(best_cost)
+
     def tell(self, cost) -> np.ndarray:
         """Record the swarm's costs, then move it by rule (1) with constriction; returns which
         particles improved their personal best."""
@@ -76,7 +82,9 @@ class CooperativePSO:
     """
 
     def __init__(self, lo, hi, parts: int, settings: dict, rngs, joint_cost):
-        self.swarms = [PSO(lo, hi, settings, rng) for rng, _ in zip(rngs, range(parts))]
+        if len(rngs) != parts:
+            raise ValueError(f"a cooperative swarm of {parts} parts needs {parts} random generators, not {len(rngs)}")
+        self.swarms = [PSO(lo, hi, settings, rng) for rng in rngs]
         self.joint_cost = joint_cost  # list of K outcomes, None where a part has none -> cost
         self.n = settings["particles"]
         self.context: list = [None] * parts
@@ -95,17 +103,19 @@ class CooperativePSO:
         return np.concatenate([s.ask() for s in self.swarms])
 
     def tell(self, outcomes) -> None:
+        """Take the outcomes of ask()'s particles (not costs: the swarm scores them in context)."""
         for k, swarm in enumerate(self.swarms):
             mine = outcomes[k * self.n:(k + 1) * self.n]
-            swarm.pbest_cost = np.array([self._score(k, o) for o in self.pbest_outcome[k]])
-            swarm.best_cost = self._score(k, self.context[k])
-            before = swarm.best_cost
+            before = self._score(k, self.context[k])
+            swarm.rescore([self._score(k, o) for o in self.pbest_outcome[k]], before)
             better = swarm.tell(np.array([self._score(k, o) for o in mine]))
             for j in np.flatnonzero(better):
                 self.pbest_outcome[k][j] = mine[j]
             if swarm.best_cost < before:
                 self.context[k] = self.pbest_outcome[k][int(np.argmin(swarm.pbest_cost))]
-        self.history.append(float(self.joint_cost(self.context)))
+        # a part with no feasible outcome yet leaves the solution infeasible (the worst cost)
+        complete = all(c is not None for c in self.context)
+        self.history.append(float(self.joint_cost(self.context)) if complete else np.inf)
 
     @property
     def best(self) -> np.ndarray:

@@ -36,7 +36,11 @@ SCHEMAS = {
             "history": {"type": "array", "items": {"type": "array", "items": MAYBE_NUMBER}},
             "infeasible": {"type": "array", "items": NUMBER},
             "simulations": {"type": "integer"},
+            "learner": {"enum": ["cooperative", "single"]},  # task-based files only
+            "hull_area": MAYBE_NUMBER,  # task-based files only
         },
+        "if": {"required": ["kind"], "properties": {"kind": {"const": "taskbased"}}},
+        "then": {"required": ["hull_area"]},
     },
     # the evaluate stage's details: results/trials/{robot}/{strategy}/{broken}.json
     "trials": {

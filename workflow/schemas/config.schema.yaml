@@ -89,7 +89,7 @@ properties:
         uniqueItems: true
         default: [left, forward, right, back]
       virtual_goal: {type: number, exclusiveMinimum: 0, default: 100.0}
-      taskbased: {type: integer, minimum: 1, default: 4}
+      taskbased: {type: integer, minimum: 3, default: 4}   # a hull needs 3 end points
       taskbased_learner: {enum: [cooperative, single], default: cooperative}
     default: {}
   failures:
