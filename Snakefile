@@ -1,6 +1,7 @@
 # modexp: the study "Automatic learning of motion primitives for modular robots" as a workflow.
 # Each stage is one file in workflow/rules; every rule is thin and calls the modexp package.
-# Targets: all (default), models, learn, trials, tables, figures; see the README for partial runs.
+# Targets: all (default), models, learn, trials, tables, figures, results/figures/fig12.png; see the
+# README for partial runs.
 from snakemake.utils import min_version
 
 min_version("9.0")
@@ -20,6 +21,7 @@ include: "workflow/rules/model.smk"
 include: "workflow/rules/learn.smk"
 include: "workflow/rules/evaluate.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/realitygap.smk"
 
 
 report: "workflow/report/workflow.rst"
@@ -42,6 +44,7 @@ localrules:
     fig10,
     fig11,
     convergence,
+    fig12,
 
 
 rule all:
@@ -52,3 +55,4 @@ rule all:
         rules.trials.input,
         rules.tables.output,
         rules.figures.input,
+        rules.fig12.output.png,

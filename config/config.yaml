@@ -83,3 +83,21 @@ rrt:
 figures:
   convergence: 3                # failure sets per robot, beside the healthy one, whose learning curves the supplementary figure draws
   fig11: {quadropod: 2-6, lizard: 3-7, dog: 5-9}   # one failure set per row of Fig. 11; rows of robots outside `robots` are skipped (the Dog's, unless it is a study robot)
+
+# Fig. 12 (Sec. V-B): PSO on the "physical" robot from scratch and initialised with the
+# simulation's best. The physical robot is the nominal model perturbed (modexp.realitygap).
+reality:
+  robot: quadropod              # the paper's HW robot in Fig. 13 (which robot Fig. 12 used is not said)
+  tau: 30.0                     # s; paper: the distance travelled in 30 s of motion
+  iterations: 80                # paper: Fig. 12 shows 80 iterations
+  nominal_iterations: 100       # the simulation's best: PSO on the nominal model with the paper's budget
+  seeds: 3                      # physical robots (one perturbation draw each) x PSO seeds, for mean and spread
+  reset_time: 10.0              # s per evaluation to stop the robot and put it back at the start by hand
+  perturbation:                 # relative spreads (normal), or absolute where a unit is given
+    mass: 0.1                   # each module half: batteries, cables and screws differ by ~10 %
+    friction: 0.2               # the floor: the lab floor's friction is known to ~20 %
+    kp: 0.15                    # each servo's gain: hobby servos differ by 10-20 %
+    force_limit: 0.15           # each servo's torque limit: with the battery's charge
+    delay: 0.03                 # s; command latency of a servo bus at ~30 Hz
+    control_noise: 0.02         # rad; servo deadband and quantisation (~1 degree)
+    measurement_noise: 0.01     # m; a camera localisation system's error on the position

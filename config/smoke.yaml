@@ -11,3 +11,8 @@ failures:
 rrt:
   k_max: 8
   runs: 2
+reality:
+  tau: 2.0
+  iterations: 2
+  nominal_iterations: 2
+  seeds: 2

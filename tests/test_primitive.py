@@ -2,7 +2,6 @@
 
 import copy
 
-import numpy as np
 import pytest
 
 from modexp.failure import Failure

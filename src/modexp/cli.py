@@ -164,8 +164,20 @@ def cmd_figure(args) -> None:
                                           ("m", "primitives"))}
             rows.append(dict(panels, robot=load_robot(robot_path), broken=broken))
         figures.fig11_primitives(rows, args.out)
+    elif args.name == "fig12":
+        figures.fig12_reality(read_table(args.table, ["run", "seed", "iteration", "robot_minutes", "best_cm"]), args.out)
     elif args.name == "convergence":
         figures.convergence([read_json(path, "primitives") for path in args.primitives], args.out)
+
+
+def cmd_realitygap(args) -> None:
+    from .io import atomic_path
+    from .realitygap import experiment
+
+    _logging()
+    table = experiment(load_robot(args.robot), _settings(args.settings), args.threads)
+    with atomic_path(args.out) as tmp:
+        table.to_csv(tmp, index=False, float_format="%.6g")
 
 
 def cmd_config(args) -> None:
@@ -212,6 +224,12 @@ def parser() -> argparse.ArgumentParser:
         if name == "evaluate":
             p.add_argument("--details", required=True, help="output JSON: plans, run 0's tree, executed primitives")
         p.set_defaults(func=func)
+    p = sub.add_parser("realitygap", help="Fig. 12: PSO on the physical robot from scratch and from the simulation's best")
+    p.add_argument("--robot", required=True, help="robot YAML file")
+    p.add_argument("--settings", required=True, help="JSON: seed, module, servo, physics, cpg, pso, scene, reality sections")
+    p.add_argument("--threads", type=int, default=1, help="rollout threads")
+    p.add_argument("--out", required=True, help="output CSV (results/tables/fig12.csv)")
+    p.set_defaults(func=cmd_realitygap)
     p = sub.add_parser("config", help="check config overlays as the workflow would read them (run in the workflow's root)")
     p.add_argument("files", nargs="*", help="overlays on config/config.yaml, in Snakemake's --configfile order")
     p.set_defaults(func=cmd_config)
@@ -221,7 +239,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--out-dir", required=True)
     p.set_defaults(func=cmd_tables)
     p = sub.add_parser("figure", help="one of the paper's figures")
-    p.add_argument("name", choices=["fig07", "fig08", "fig09", "fig10", "fig11", "convergence"])
+    p.add_argument("name", choices=["fig07", "fig08", "fig09", "fig10", "fig11", "fig12", "convergence"])
     p.add_argument("--out", required=True, help="output PNG (a PDF is written beside it)")
     p.add_argument("--robots", nargs="*", default=[], help="robot files (fig07, fig11)")
     p.add_argument("--sets", nargs="*", default=[], help="failure set per robot (fig11)")
@@ -232,7 +250,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--robot", help="fig08: robot name")
     p.add_argument("--broken", help="fig08: failure set")
     p.add_argument("--settings", default="{}", help="fig08: JSON with the scene and rrt sections")
-    p.add_argument("--table", help="fig09: speed.csv; fig10: fig10.csv")
+    p.add_argument("--table", help="fig09: speed.csv; fig10: fig10.csv; fig12: fig12.csv")
     p.set_defaults(func=cmd_figure)
     return top
 

@@ -90,6 +90,10 @@ def check(config: dict) -> dict[str, Robot]:
             robots[name] = load_robot(robot_path(config, name))
         except RobotError as err:
             raise ConfigError(f"robot {name!r}: {err}") from None
+    try:
+        load_robot(robot_path(config, config["reality"]["robot"]))
+    except RobotError as err:
+        raise ConfigError(f"reality.robot {config['reality']['robot']!r}: {err}") from None
     for name in config["robots"]:
         too_many = [i for i in config["failures"]["levels"] if i >= robots[name].m]
         if too_many:

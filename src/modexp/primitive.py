@@ -43,16 +43,17 @@ class Learner:
     @classmethod
     def open(cls, model_path: str, settings: dict, threads: int = 1) -> "Learner":
         """The model stage's MJCF file, as the workflow's stages use it."""
-        return cls._of(mujoco.MjModel.from_xml_path(str(model_path)), settings, threads)
+        return cls.of_model(mujoco.MjModel.from_xml_path(str(model_path)), settings, threads)
 
     @classmethod
     def build(cls, robot: Robot, settings: dict, threads: int = 1) -> "Learner":
         """The robot in the scene straight from its robot file, no MJCF file in between
         (tests, scripts, benchmarks)."""
-        return cls._of(compile_model(model_xml(robot, settings)), settings, threads)
+        return cls.of_model(compile_model(model_xml(robot, settings)), settings, threads)
 
     @classmethod
-    def _of(cls, model: mujoco.MjModel, settings: dict, threads: int) -> "Learner":
+    def of_model(cls, model: mujoco.MjModel, settings: dict, threads: int = 1) -> "Learner":
+        """A compiled model, e.g. a perturbed one (the reality gap)."""
         sim = Simulator(model, threads)
         return cls(sim, settings, sim.initial_state())
 

@@ -172,4 +172,27 @@ properties:
         default: {}
       convergence: {type: integer, minimum: 0, default: 3}
     default: {}
+  reality:
+    type: object
+    additionalProperties: false
+    properties:
+      robot: {$ref: "#/definitions/name", default: quadropod}
+      tau: {type: number, exclusiveMinimum: 0, default: 30.0}
+      iterations: {type: integer, minimum: 1, default: 80}
+      nominal_iterations: {type: integer, minimum: 1, default: 100}
+      seeds: {type: integer, minimum: 1, default: 3}
+      reset_time: {type: number, minimum: 0, default: 10.0}
+      perturbation:
+        type: object
+        additionalProperties: false
+        properties:
+          mass: {type: number, minimum: 0, default: 0.1}
+          friction: {type: number, minimum: 0, default: 0.2}
+          kp: {type: number, minimum: 0, default: 0.15}
+          force_limit: {type: number, minimum: 0, default: 0.15}
+          delay: {type: number, minimum: 0, default: 0.03}
+          control_noise: {type: number, minimum: 0, default: 0.02}
+          measurement_noise: {type: number, minimum: 0, default: 0.01}
+        default: {}
+    default: {}
 required: [robots, scene]

@@ -1,0 +1,65 @@
+"""The reality gap of Fig. 12: the physical robot is a seeded perturbation, the experiment's table."""
+
+import copy
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from modexp import realitygap
+from modexp.config import robot_path
+from modexp.primitive import Learner
+from modexp.robot import load_robot
+
+NONE = {k: 0.0 for k in ("mass", "friction", "kp", "force_limit", "delay", "control_noise", "measurement_noise")}
+
+
+@pytest.fixture(scope="module")
+def small(smoke_config):
+    settings = copy.deepcopy(smoke_config)
+    settings["reality"].update(iterations=2, nominal_iterations=2, seeds=2, tau=1.0)
+    return settings
+
+
+def test_a_physical_robot_is_a_seeded_draw_around_the_nominal_model(quadropod, smoke_config):
+    model = quadropod.sim.model
+    spread = smoke_config["reality"]["perturbation"]
+    one = realitygap.perturbed(model, spread, np.random.default_rng(5))
+    again = realitygap.perturbed(model, spread, np.random.default_rng(5))
+    other = realitygap.perturbed(model, spread, np.random.default_rng(6))
+    for name in ("body_mass", "actuator_gainprm", "actuator_forcerange", "geom_friction"):
+        assert np.array_equal(getattr(one, name), getattr(again, name))
+        assert not np.array_equal(getattr(one, name), getattr(model, name))
+        assert not np.array_equal(getattr(one, name), getattr(other, name))
+    assert (one.body_mass[1:] >= 0.5 * model.body_mass[1:]).all()
+    assert np.allclose(one.actuator_biasprm[:, 1] / model.actuator_biasprm[:, 1], one.actuator_gainprm[:, 0] / model.actuator_gainprm[:, 0])
+    same = realitygap.perturbed(model, NONE, np.random.default_rng(5))
+    assert np.array_equal(same.body_mass, model.body_mass) and np.array_equal(same.actuator_gainprm, model.actuator_gainprm)
+
+
+def test_without_perturbation_the_physical_robot_measures_what_the_simulation_does(small):
+    local = realitygap.reality_settings(small)
+    learner = Learner.build(load_robot(robot_path(small, "quadropod")), local)
+    x = np.random.default_rng(1).uniform(*learner.bounds(), size=(3, 4 * learner.m))
+    nominal = realitygap.TravelledDistance(learner).distance(x)
+    physical = realitygap.TravelledDistance(learner, NONE, np.random.default_rng(2)).distance(x)
+    noisy = realitygap.TravelledDistance(learner, dict(NONE, measurement_noise=0.01), np.random.default_rng(2)).distance(x)
+    learner.sim.close()
+    assert np.array_equal(nominal, physical) and (nominal > 0).all()
+    assert not np.array_equal(nominal, noisy)
+
+
+def test_experiment_table_has_both_runs_per_seed_with_robot_time_and_is_seeded(small):
+    robot = load_robot(robot_path(small, "quadropod"))
+    table = realitygap.experiment(robot, small)
+    again = realitygap.experiment(robot, small, threads=2)
+    pd.testing.assert_frame_equal(table, again)
+    reality, particles = small["reality"], small["pso"]["particles"]
+    assert len(table) == reality["seeds"] * 2 * reality["iterations"]
+    assert set(table.run) == {"scratch", "initialised"} and set(table.seed) == {0, 1}
+    assert np.allclose(table.robot_minutes, table.iteration * particles * (reality["tau"] + reality["reset_time"]) / 60)
+    for _, run in table.groupby(["seed", "run"]):
+        assert (np.diff(run.best_cm) >= 0).all()  # the best so far
+    first = table[(table.run == "initialised") & (table.iteration == 1)]
+    noise_cm = 100 * reality["perturbation"]["measurement_noise"]  # each evaluation is measured anew
+    assert (first.best_cm >= first.sim_best_on_robot_cm - 5 * noise_cm).all()  # the simulation's best is a particle
