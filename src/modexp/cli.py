@@ -47,9 +47,8 @@ def _logging() -> None:
 def _open(args):
     """The stage's learner (model in simulation) and failure set, from the common arguments."""
     from . import failure as failures
-    from .primitive import Learner
-
     from .io import RECOVER, InputError
+    from .primitive import Learner
 
     _logging()
     settings = _settings(args.settings)

@@ -9,6 +9,7 @@ named for the figures exist.
 from __future__ import annotations
 
 import copy
+import functools
 from pathlib import Path
 
 import yaml
@@ -36,17 +37,21 @@ def study_robots(config: dict) -> list[str]:
     return list(dict.fromkeys(list(config["robots"]) + list(config["gallery"])))
 
 
+@functools.lru_cache(maxsize=None)
+def _schema(path: str) -> dict:
+    return yaml.safe_load(Path(path).read_text())
+
+
 def schema_problem(config: dict, schema_path) -> str | None:
     """The config's first schema violation in one line, naming the key and what is expected
     (Snakemake's own message prints the whole schema), or None."""
-    from jsonschema import Draft7Validator
-    from jsonschema.exceptions import best_match
+    from .schemas import violation
 
-    schema = yaml.safe_load(Path(schema_path).read_text())
-    error = best_match(Draft7Validator(schema).iter_errors(config))
-    if error is None:
+    found = violation(config, _schema(str(schema_path)))
+    if found is None:
         return None
-    key = ".".join(map(str, error.absolute_path)) or "top level"
+    key, error = found
+    key = key or "top level"
     if error.validator == "additionalProperties":
         allowed = ", ".join(error.schema.get("properties", {}))
         return f"{key}: {error.message}; expected one of: {allowed}"
@@ -130,16 +135,16 @@ def load(root: Path, *overlays) -> dict:
     root = Path(root)
     files = [root / "config/config.yaml"] + [root / "config" / o for o in overlays if not isinstance(o, dict)]
     config = check_files(files[:1])
-    named = iter(files[1:])
-    for over in overlays:
-        source = "--set" if isinstance(over, dict) else next(named)
-        config = merge(config, over if isinstance(over, dict) else check_files([source]))
-        problem = schema_problem(config, root / SCHEMA)  # after each overlay: the one that breaks it is named
-        if problem:
-            raise ConfigError(f"{source}: {problem}")
-    problem = schema_problem(config, root / SCHEMA)  # the base alone, when there is no overlay
+    problem = schema_problem(config, root / SCHEMA)
     if problem:
         raise ConfigError(problem)
+    named = iter(files[1:])
+    for over in overlays:  # checked after each overlay, so the one that breaks the config is named
+        source = "--set" if isinstance(over, dict) else next(named)
+        config = merge(config, over if isinstance(over, dict) else check_files([source]))
+        problem = schema_problem(config, root / SCHEMA)
+        if problem:
+            raise ConfigError(f"{source}: {problem}")
     validate(config, str(root / SCHEMA))  # fills in the schema's defaults
     config["robot_dir"] = str(root / config["robot_dir"])
     check(config)

@@ -66,15 +66,12 @@ def read_json(path: str | Path, schema: str | None = None):
     except json.JSONDecodeError as err:
         raise InputError(f"{path}: not valid JSON ({err}); {RECOVER}") from None
     if schema is not None:
-        from jsonschema import Draft7Validator
-        from jsonschema.exceptions import best_match
+        from .schemas import SCHEMAS, violation
 
-        from .schemas import SCHEMAS
-
-        error = best_match(Draft7Validator(SCHEMAS[schema]).iter_errors(data))
-        if error is not None:
-            where = "/".join(map(str, error.absolute_path)) or "the top level"
-            raise InputError(f"{path}: not a {schema} file ({error.message} at {where}); {RECOVER}")
+        found = violation(data, SCHEMAS[schema])
+        if found is not None:
+            where, error = found
+            raise InputError(f"{path}: not a {schema} file ({error.message} at {where or 'the top level'}); {RECOVER}")
     return data
 
 

@@ -72,9 +72,13 @@ class Learner:
     def bounds(self):
         return cpg.bounds(self.m, self.settings["cpg"])
 
+    @property
+    def limit(self) -> float:
+        """The joints' range (rad): commands beyond it are clipped."""
+        return float(self.sim.model.jnt_range[:, 1].max())
+
     def controls(self, x: np.ndarray, steps: int | None = None) -> np.ndarray:
-        limit = float(self.sim.model.jnt_range[:, 1].max())
-        return cpg.control(x, self.nstep if steps is None else steps, self.sim.model.opt.timestep, limit)
+        return cpg.control(x, self.nstep if steps is None else steps, self.sim.model.opt.timestep, self.limit)
 
     def simulate(self, x: np.ndarray, failure: Failure, states=None, steps: int | None = None):
         """Roll out x^p from `states` (default: the start) for tau, or for `steps` physics steps."""

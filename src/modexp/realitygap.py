@@ -72,7 +72,7 @@ class TravelledDistance:
             delay = int(round(self.perturbation["delay"] / self.learner.sim.model.opt.timestep))
             if delay:  # the servos act on commands `delay` late; before the first, they hold 0
                 controls = np.concatenate([np.zeros_like(controls[:, :delay]), controls[:, :-delay]], axis=1)
-            limit = float(self.learner.sim.model.jnt_range[:, 1].max())
+            limit = self.learner.limit
             controls = np.clip(controls + self.perturbation["control_noise"] * self.rng.standard_normal(controls.shape),
                                -limit, limit)
         outcome = self.learner.sim.run(self.learner.start, controls, Failure())

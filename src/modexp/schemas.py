@@ -62,3 +62,15 @@ SCHEMAS = {
         "properties": {"primitives": PRIMITIVE_LIST, "strategy": {"enum": ["r", "a", "m"]}},
     },
 }
+
+
+def violation(data, schema: dict):
+    """The most relevant way `data` breaks `schema` (jsonschema's best match) as (where, error),
+    `where` the dotted path of the offending key; None when it fits."""
+    from jsonschema import Draft7Validator
+    from jsonschema.exceptions import best_match
+
+    error = best_match(Draft7Validator(schema).iter_errors(data))
+    if error is None:
+        return None
+    return ".".join(map(str, error.absolute_path)), error
