@@ -8,6 +8,7 @@ robots: [lizard, quadropod]     # paper: the failure-recovery study's robots (Fi
 gallery: [lizard, quadropod, dog, sbot]   # robots modelled and drawn (Figs 5, 7, 11)
 robot_dir: config/robots        # where {robot}.yaml files live
 threads: 2                      # rollout threads per heavy job (Snakemake threads)
+shard: 10                       # failure sets per adapted/taskbased/evaluate job, run in lockstep (1 = a job per set); results do not depend on it (README)
 
 module:
   size: 0.1                     # m; CoSMO modules are ~0.1 m cubes
@@ -25,6 +26,7 @@ servo:
 physics:
   timestep: 0.01                # s; dt/2 moves the healthy primitives' end points by little (README)
   integrator: implicitfast      # stable with the servos' velocity damping at this step
+  cone: pyramidal               # friction cone; 1.6-1.7x faster than elliptic, same primitives and s-ratios (README, benchmarks/physics_choice.py)
   friction: [1.0, 0.005, 0.0001]   # sliding, torsional, rolling; plastic on a hard floor
 
 cpg:

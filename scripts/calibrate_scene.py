@@ -45,7 +45,7 @@ def healthy_runs(config: dict, robot: str, primitives: dict):
     learner = Learner.build(load_robot(robot_path(config, robot)), config)
     try:
         t0 = time.perf_counter()
-        trials = evaluate(learner, primitives, Failure(), robot, "r")[0]
+        trials = evaluate(learner, robot, "r", [(Failure(), primitives)])[0][0]
         return trials, (time.perf_counter() - t0) / len(trials)
     finally:
         learner.sim.close()

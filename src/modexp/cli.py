@@ -45,7 +45,8 @@ def _logging() -> None:
 
 
 def _open(args):
-    """The stage's learner (model in simulation) and failure set, from the common arguments."""
+    """The stage's learner (model in simulation) and its shard's failure sets, from the
+    common arguments; each set's output files are named in the same order as the sets."""
     from . import failure as failures
     from .io import RECOVER, InputError
     from .primitive import Learner
@@ -58,26 +59,34 @@ def _open(args):
         if not Path(args.model).is_file():
             raise OSError(f"{args.model}: no such model file") from None
         raise InputError(f"{args.model}: not a MuJoCo model ({' '.join(str(err).split())}); {RECOVER}") from None
-    return learner, failures.parse(args.broken, learner.m)
+    sets = [failures.parse(name, learner.m) for name in args.broken]
+    for option in ("out", "details", "primitives"):
+        given = getattr(args, option, None)
+        if given is not None and len(given) != len(sets) and not (option == "primitives" and len(given) == 1):
+            raise ValueError(f"--{option} names {len(given)} files for {len(sets)} failure sets (--broken)")
+    return learner, sets
 
 
 def _learn(args, kind: str) -> None:
+    from . import lockstep
     from .io import write_json
-    from .primitive import learn_predefined, learn_taskbased, parameters, seed_for
+    from .primitive import parameters, predefined_job, seed_for, taskbased_job
 
-    learner, failure = _open(args)
+    learner, sets = _open(args)
     settings = learner.settings
-    seed = seed_for(settings["seed"], args.robot, failure.name, kind)
-    if kind == "predefined":
-        result = learn_predefined(learner, failure, seed)
-    elif kind == "adapted":
-        result = learn_predefined(learner, failure, seed, start=parameters(_primitives(args.start, learner)))
-        result["kind"] = "adapted"
+    start = parameters(_primitives(args.start, learner)) if kind == "adapted" else None
+    seeds = [seed_for(settings["seed"], args.robot, failure.name, kind) for failure in sets]
+    if kind == "taskbased":
+        jobs = [taskbased_job(learner, failure, seed) for failure, seed in zip(sets, seeds)]
     else:
-        result = learn_taskbased(learner, failure, seed)
-    result.update(robot=args.robot, seed={"study": settings["seed"], "spawn_key": list(seed.spawn_key)})
+        jobs = [predefined_job(learner, failure, seed, start) for failure, seed in zip(sets, seeds)]
+    results = lockstep.run(learner, jobs)
     learner.sim.close()
-    write_json(args.out, result)
+    for result, seed, out in zip(results, seeds, args.out):
+        if kind == "adapted":
+            result["kind"] = "adapted"
+        result.update(robot=args.robot, seed={"study": settings["seed"], "spawn_key": list(seed.spawn_key)})
+        write_json(out, result)
 
 
 def _primitives(path, learner) -> dict:
@@ -93,31 +102,38 @@ def _primitives(path, learner) -> dict:
     return primitives
 
 
+def _shard_primitives(args, learner, sets) -> list[dict]:
+    """Each failure set's primitives: its own file, or the one file of all (strategy r)."""
+    files = args.primitives * len(sets) if len(args.primitives) == 1 else args.primitives
+    return [_primitives(path, learner) for path in files]
+
+
 def cmd_evaluate(args) -> None:
     from .evaluation import evaluate, execute
     from .io import atomic_path, write_json
 
-    learner, failure = _open(args)
-    primitives = _primitives(args.primitives, learner)
-    trials, plans, tree = evaluate(learner, primitives, failure, args.robot, args.strategy)
-    executed = execute(learner, primitives, failure)
+    learner, sets = _open(args)
+    primitives = _shard_primitives(args, learner, sets)
+    results = evaluate(learner, args.robot, args.strategy, list(zip(sets, primitives)))
+    for failure, chosen, (trials, plans, tree), out, details in zip(sets, primitives, results, args.out, args.details):
+        write_json(details, {"robot": args.robot, "strategy": args.strategy, "broken": failure.name,
+                             "primitives": execute(learner, chosen, failure), "plans": plans, "tree": tree})
+        with atomic_path(out) as tmp:
+            trials.to_csv(tmp, index=False)
+        print(f"{args.robot} {args.strategy} {failure.name}: s-ratio {100 * trials.success.mean():.0f} %",
+              file=sys.stderr)
     learner.sim.close()
-    write_json(args.details, {"robot": args.robot, "strategy": args.strategy, "broken": failure.name,
-                              "primitives": executed, "plans": plans, "tree": tree})
-    with atomic_path(args.out) as tmp:
-        trials.to_csv(tmp, index=False)
-    print(f"{args.robot} {args.strategy} {failure.name}: s-ratio {100 * trials.success.mean():.0f} %", file=sys.stderr)
 
 
 def cmd_execute(args) -> None:
     from .evaluation import execute
     from .io import write_json
 
-    learner, failure = _open(args)
-    primitives = _primitives(args.primitives, learner)
-    executed = execute(learner, primitives, failure)
+    learner, sets = _open(args)
+    for failure, primitives, out in zip(sets, _shard_primitives(args, learner, sets), args.out):
+        write_json(out, {"robot": args.robot, "strategy": args.strategy, "broken": failure.name,
+                         "primitives": execute(learner, primitives, failure)})
     learner.sim.close()
-    write_json(args.out, {"robot": args.robot, "strategy": args.strategy, "broken": failure.name, "primitives": executed})
 
 
 def cmd_tables(args) -> None:
@@ -190,7 +206,8 @@ def cmd_config(args) -> None:
 def _run_args(p, what: str) -> None:
     p.add_argument("--model", required=True, help="MJCF from the model stage")
     p.add_argument("--robot", required=True, help="robot name (part of the seed)")
-    p.add_argument("--broken", default="none", help="failure set name: none, 3, 3-7-12")
+    p.add_argument("--broken", nargs="+", default=["none"],
+                   help="failure set names (none, 3, 3-7-12): a shard, learned or evaluated in lockstep")
     p.add_argument("--settings", required=True, help=f"JSON: {what}")
     p.add_argument("--threads", type=int, default=1, help="rollout threads")
 
@@ -209,7 +226,7 @@ def parser() -> argparse.ArgumentParser:
                        ("taskbased", "K task-based primitives learned together with a failure (strategy m)")):
         p = sub.add_parser(kind, help=text)
         _run_args(p, "seed, module, cpg, pso, primitives sections")
-        p.add_argument("--out", required=True, help="output JSON")
+        p.add_argument("--out", nargs="+", required=True, help="output JSON per failure set")
         if kind == "adapted":
             p.add_argument("--start", required=True, help="the healthy robot's predefined.json")
         p.set_defaults(func=lambda args, kind=kind: _learn(args, kind))
@@ -218,10 +235,12 @@ def parser() -> argparse.ArgumentParser:
         p = sub.add_parser(name, help=text)
         _run_args(p, "seed, module, cpg, primitives, rrt, scene sections")
         p.add_argument("--strategy", required=True, choices=["r", "a", "m"])
-        p.add_argument("--primitives", required=True, help="the strategy's primitives JSON")
-        p.add_argument("--out", required=True, help="output CSV (evaluate) or JSON (execute)")
+        p.add_argument("--primitives", nargs="+", required=True,
+                       help="the strategy's primitives JSON per failure set, or one for all (strategy r)")
+        p.add_argument("--out", nargs="+", required=True, help="output CSV (evaluate) or JSON (execute) per failure set")
         if name == "evaluate":
-            p.add_argument("--details", required=True, help="output JSON: plans, run 0's tree, executed primitives")
+            p.add_argument("--details", nargs="+", required=True,
+                           help="output JSON per failure set: plans, run 0's tree, executed primitives")
         p.set_defaults(func=func)
     p = sub.add_parser("realitygap", help="Fig. 12: PSO on the physical robot from scratch and from the simulation's best")
     p.add_argument("--robot", required=True, help="robot YAML file")

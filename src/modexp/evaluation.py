@@ -8,14 +8,16 @@ learned with the failure; the Snakemake rule picks the primitives file, this mod
 from __future__ import annotations
 
 import logging
+import time
 
 import numpy as np
 import pandas as pd
 
 from . import failure as failures
+from . import lockstep
 from .failure import Failure
 from .primitive import Learner, parameters, predefined_costs, seed_for
-from .rrt_mp import plan
+from .rrt_mp import grow
 
 log = logging.getLogger("modexp")
 STRATEGIES = ("r", "a", "m")
@@ -39,25 +41,38 @@ def execute(learner: Learner, primitives_json: dict, failure: Failure) -> list[d
     return learner.describe(names, x, outcome, costs)
 
 
-def evaluate(learner: Learner, primitives_json: dict, failure: Failure, robot: str, strategy: str):
-    """rrt.runs seeded RRT-MP runs; returns the trial rows, the plans and run 0's tree."""
+def evaluate(learner: Learner, robot: str, strategy: str, sets) -> list[tuple]:
+    """rrt.runs seeded RRT-MP runs on each (failure, primitives JSON) of `sets`, all trees
+    grown in lockstep; per set, the trial rows, the plans and run 0's tree."""
     settings = learner.settings
-    primitives = parameters(primitives_json, learner.m)
-    names = [p["name"] for p in primitives_json["primitives"]]
-    rows, plans, tree = [], [], None
-    for run in range(settings["rrt"]["runs"]):
-        seed = seed_for(settings["seed"], robot, failure.name, strategy, run)
-        result = plan(learner, primitives, failure, np.random.default_rng(seed))
-        steps = result.plan(names)
-        rows.append({
-            "robot": robot, "strategy": strategy, "broken": failure.name, "level": failures.level(failure.name),
-            "run": run, "seed": int(seed.generate_state(1)[0]), "success": result.success,
-            "iterations": result.iterations, "tree_size": len(result.tree.states), "plan_length": len(steps),
-            "distance": result.distance, "simulations": result.simulations, "cache_hits": result.cache_hits,
-        })
-        log.info("run %d: %s in %d iterations, planning time %.2f s", run,
-                 "reached the goal" if result.success else "missed", result.iterations, result.wall_time)
-        plans.append({"run": run, "success": result.success, "steps": steps})
-        if run == 0:
-            tree = dict(result.tree.to_json(), plan=result.plan_nodes, success=result.success)
-    return pd.DataFrame(rows, columns=TRIAL_COLUMNS), plans, tree
+    runs = range(settings["rrt"]["runs"])
+    jobs, seeds = [], []
+    for failure, primitives_json in sets:
+        primitives = parameters(primitives_json, learner.m)
+        for run in runs:
+            seeds.append(seed_for(settings["seed"], robot, failure.name, strategy, run))
+            jobs.append(grow(learner, primitives, failure, np.random.default_rng(seeds[-1])))
+    t0 = time.perf_counter()
+    results = iter(zip(lockstep.run(learner, jobs), seeds))
+    log.info("%d RRT-MP runs of %d failure sets in lockstep: planning time %.2f s", len(jobs), len(sets),
+             time.perf_counter() - t0)
+    out = []
+    for failure, primitives_json in sets:
+        names = [p["name"] for p in primitives_json["primitives"]]
+        rows, plans, tree = [], [], None
+        for run in runs:
+            result, seed = next(results)
+            steps = result.plan(names)
+            rows.append({
+                "robot": robot, "strategy": strategy, "broken": failure.name, "level": failures.level(failure.name),
+                "run": run, "seed": int(seed.generate_state(1)[0]), "success": result.success,
+                "iterations": result.iterations, "tree_size": len(result.tree.states), "plan_length": len(steps),
+                "distance": result.distance, "simulations": result.simulations, "cache_hits": result.cache_hits,
+            })
+            log.info("%s run %d: %s in %d iterations", failure.name, run,
+                     "reached the goal" if result.success else "missed", result.iterations)
+            plans.append({"run": run, "success": result.success, "steps": steps})
+            if run == 0:
+                tree = dict(result.tree.to_json(), plan=result.plan_nodes, success=result.success)
+        out.append((pd.DataFrame(rows, columns=TRIAL_COLUMNS), plans, tree))
+    return out

@@ -92,7 +92,7 @@ def build_mjcf(robot: Robot, settings: dict) -> mjcf.RootElement:
     root.compiler.angle = "radian"
     root.option.timestep = physics["timestep"]
     root.option.integrator = physics["integrator"]
-    root.option.cone = "elliptic"
+    root.option.cone = physics["cone"]
     root.default.geom.friction = physics["friction"]
     root.default.geom.condim = 3
     root.visual.map.znear = 0.01

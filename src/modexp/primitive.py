@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from . import cost, cpg
+from . import cost, cpg, lockstep
 from .failure import Failure
 from .model import compile_model, model_xml
 from .pso import PSO, CooperativePSO
@@ -80,8 +80,9 @@ class Learner:
     def controls(self, x: np.ndarray, steps: int | None = None) -> np.ndarray:
         return cpg.control(x, self.nstep if steps is None else steps, self.sim.model.opt.timestep, self.limit)
 
-    def simulate(self, x: np.ndarray, failure: Failure, states=None, steps: int | None = None):
-        """Roll out x^p from `states` (default: the start) for tau, or for `steps` physics steps."""
+    def simulate(self, x: np.ndarray, failure, states=None, steps: int | None = None):
+        """Roll out x^p from `states` (default: the start) for tau, or for `steps` physics steps,
+        with one Failure for all rollouts or one per rollout."""
         states = self.start if states is None else states
         return self.sim.run(states, self.controls(x, steps), failure)
 
@@ -124,6 +125,11 @@ def predefined_costs(learner: Learner, directions, outcome) -> np.ndarray:
 
 
 def learn_predefined(learner: Learner, failure: Failure, seed: np.random.SeedSequence, start=None) -> dict:
+    """The predefined primitives of one failure set (a shard of one)."""
+    return lockstep.run(learner, [predefined_job(learner, failure, seed, start)])[0]
+
+
+def predefined_job(learner: Learner, failure: Failure, seed: np.random.SeedSequence, start=None) -> lockstep.Job:
     """The predefined primitives (cost D - d), one swarm each, all swarms in one batch.
 
     `start` (one x^p per primitive) puts one particle of each swarm at a known solution:
@@ -138,16 +144,15 @@ def learn_predefined(learner: Learner, failure: Failure, seed: np.random.SeedSeq
     directions = np.repeat(names, n)
     infeasible = []
     for iteration in range(pso["iterations"]):
-        x = np.concatenate([s.ask() for s in swarms])
-        outcome = learner.simulate(x, failure)
+        outcome = yield lockstep.Request(np.concatenate([s.ask() for s in swarms]), failure)
         fitness = predefined_costs(learner, directions, outcome)
         for k, swarm in enumerate(swarms):
             swarm.tell(-fitness[k * n:(k + 1) * n])
         infeasible.append(_infeasible_share(outcome))
-        log.info("iteration %d/%d best D-d: %s", iteration + 1, pso["iterations"],
+        log.info("%s iteration %d/%d best D-d: %s", failure.name, iteration + 1, pso["iterations"],
                  " ".join(f"{name}={-s.best_cost:.3f}" for name, s in zip(names, swarms)))
     best = np.array([s.best for s in swarms])
-    outcome = learner.simulate(best, failure)
+    outcome = yield lockstep.Request(best, failure)
     primitives = learner.describe(names, best, outcome, predefined_costs(learner, names, outcome))
     return {
         "kind": "predefined",
@@ -179,10 +184,11 @@ def _single_swarm(learner: Learner, failure: Failure, seed: np.random.SeedSequen
     infeasible = []
     for iteration in range(pso["iterations"]):
         x = swarm.ask()
-        outcome = learner.simulate(x.reshape(-1, lo.size), failure)
+        outcome = yield lockstep.Request(x.reshape(-1, lo.size), failure)
         swarm.tell(-_hull_cost(learner, outcome, len(x)))
         infeasible.append(_infeasible_share(outcome))
-        log.info("iteration %d/%d best hull area: %.3f", iteration + 1, pso["iterations"], -swarm.best_cost)
+        log.info("%s iteration %d/%d best hull area: %.3f", failure.name, iteration + 1, pso["iterations"],
+                 -swarm.best_cost)
     return swarm.best.reshape(K, lo.size), swarm.history, infeasible, swarm.evaluations * K
 
 
@@ -197,11 +203,12 @@ def _cooperative(learner: Learner, failure: Failure, seed: np.random.SeedSequenc
     swarm = CooperativePSO(lo, hi, K, pso, rngs, lambda ends: -cost.known_hull(ends))
     infeasible = []
     for iteration in range(pso["iterations"]):
-        outcome = learner.simulate(swarm.ask(), failure)
+        outcome = yield lockstep.Request(swarm.ask(), failure)
         ends = outcome.pivot[:, -1, :2] / learner.size
         swarm.tell([end if ok else None for end, ok in zip(ends, outcome.feasible)])
         infeasible.append(_infeasible_share(outcome))
-        log.info("iteration %d/%d best hull area: %.3f", iteration + 1, pso["iterations"], -swarm.best_cost)
+        log.info("%s iteration %d/%d best hull area: %.3f", failure.name, iteration + 1, pso["iterations"],
+                 -swarm.best_cost)
     return swarm.best, swarm.history, infeasible, swarm.evaluations
 
 
@@ -209,12 +216,17 @@ TASKBASED_LEARNERS = {"cooperative": _cooperative, "single": _single_swarm}
 
 
 def learn_taskbased(learner: Learner, failure: Failure, seed: np.random.SeedSequence) -> dict:
+    """The task-based primitives of one failure set (a shard of one)."""
+    return lockstep.run(learner, [taskbased_job(learner, failure, seed)])[0]
+
+
+def taskbased_job(learner: Learner, failure: Failure, seed: np.random.SeedSequence) -> lockstep.Job:
     """K primitives learned together under one cost, the hull area of their end points, by
     the learner that `primitives.taskbased_learner` names."""
     K = learner.settings["primitives"]["taskbased"]
     method = learner.settings["primitives"]["taskbased_learner"]
-    best, history, infeasible, simulations = TASKBASED_LEARNERS[method](learner, failure, seed)
-    outcome = learner.simulate(best, failure)
+    best, history, infeasible, simulations = yield from TASKBASED_LEARNERS[method](learner, failure, seed)
+    outcome = yield lockstep.Request(best, failure)
     area = float(_hull_cost(learner, outcome, 1)[0])
     names = [f"task{k + 1}" for k in range(K)]
     primitives = learner.describe(names, best, outcome, np.full(K, area))

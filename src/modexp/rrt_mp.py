@@ -23,12 +23,11 @@ nothing (and still counts towards K_max).
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import cpg
+from . import cpg, lockstep
 from .failure import Failure
 from .primitive import Learner
 
@@ -76,7 +75,6 @@ class Result:
     distance: float  # rho of that node to the goal, module sizes
     simulations: int
     cache_hits: int
-    wall_time: float
 
     @property
     def plan_nodes(self) -> list[int]:
@@ -98,6 +96,13 @@ class Result:
 def plan(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.random.Generator,
          settings: dict | None = None, start: np.ndarray | None = None) -> Result:
     """One RRT-MP run from `start` (default: the scene's start) to the scene's goal."""
+    return lockstep.run(learner, [grow(learner, primitives, failure, rng, settings, start)])[0]
+
+
+def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.random.Generator,
+         settings: dict | None = None, start: np.ndarray | None = None) -> lockstep.Job:
+    """RRT-MP as a lockstep job: each iteration's primitives from q_near are one request, so
+    the trees of many runs grow together, one batch of rollouts per iteration for all."""
     settings = settings or learner.settings
     rrt, scene = settings["rrt"], settings["scene"]
     size, nstep, dt = learner.size, learner.nstep, learner.sim.model.opt.timestep
@@ -111,7 +116,6 @@ def plan(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
     tree = Tree()
     tree.add(start, start[1:3] / size, -1, -1, None, 0.0)
     simulations = hits = 0
-    t0 = time.perf_counter()
 
     def arrival(path) -> int | None:
         """The physics step at which a pivot path (steps + 1, 2) counts as in the goal, if any."""
@@ -124,7 +128,7 @@ def plan(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
     def finish(success, iterations, node=None):
         node = tree.nearest(goal) if node is None else node
         return Result(success, iterations, tree, node, float(np.linalg.norm(tree.pivots[node] - goal)),
-                      simulations, hits, time.perf_counter() - t0)
+                      simulations, hits)
 
     if np.linalg.norm(tree.pivots[0] - goal) < rrt["d_goal"]:
         return finish(True, 0, 0)
@@ -138,11 +142,14 @@ def plan(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
         todo = [j for j, (k, _) in enumerate(edges) if k < 0 or not rrt["cache"] or (near, k) not in cache]
         results: dict[int, tuple] = {}  # edge -> (end state, end pivot, feasible, arrival step)
         if todo:
-            outcome = learner.simulate(np.array([edges[j][1] for j in todo]), failure, tree.states[near])
+            outcome = yield lockstep.Request(np.array([edges[j][1] for j in todo]), failure, tree.states[near])
             simulations += len(todo)
             for row, j in enumerate(todo):
                 path = outcome.pivot[row, :, :2] / size
-                results[j] = (outcome.end_state[row], path[-1], bool(outcome.feasible[row]), arrival(path))
+                arrived = arrival(path)
+                # the robot stops where it enters the goal region: the state at that step
+                end = outcome.end_state[row] if arrived is None else outcome.states[row, arrived].copy()
+                results[j] = (end, path[-1], bool(outcome.feasible[row]), arrived)
                 if edges[j][0] >= 0 and rrt["cache"]:
                     cache[(near, edges[j][0])] = results[j]
         for j, (k, _) in enumerate(edges):
@@ -156,10 +163,8 @@ def plan(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
             continue
         best = min(feasible, key=lambda j: np.linalg.norm(results[j][1] - q_rand))
         state, pivot, _, arrived = results[best]
-        if arrived is not None and arrived < nstep:  # the robot stops where it enters the goal region
-            cut = learner.simulate(edges[best][1][None], failure, tree.states[near], steps=arrived)
-            simulations += 1
-            state, pivot = cut.end_state[0], cut.pivot[0, -1, :2] / size
+        if arrived is not None:  # the node is where the robot stopped, in the goal
+            pivot = state[1:3] / size
         node = tree.add(state, pivot, near, edges[best][0], edges[best][1], (arrived or nstep) * dt)
         expanded.add((near, edges[best][0]))
         if arrived is not None:

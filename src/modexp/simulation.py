@@ -9,7 +9,7 @@ over, touched an obstacle, diverged) are flagged, never raised.
 from __future__ import annotations
 
 import copy
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import mujoco
 import numpy as np
@@ -36,10 +36,15 @@ class Outcome:
     heading: np.ndarray  # (batch,) pivot yaw at the end, rad
     joints: np.ndarray  # (batch, steps + 1, m) joint angles in module order, rad
     reason: np.ndarray  # (batch,) FEASIBLE or why not
+    states: np.ndarray  # (batch, steps + 1, nstate) full physics state at every step, start included
 
     @property
     def feasible(self) -> np.ndarray:
         return self.reason == FEASIBLE
+
+    def rows(self, rows) -> "Outcome":
+        """The outcome of some rollouts of the batch (a lockstep job's share)."""
+        return Outcome(**{f.name: getattr(self, f.name)[rows] for f in fields(self)})
 
 
 class Simulator:
@@ -115,4 +120,4 @@ class Simulator:
         w, x, y, z = (quat[:, -1, k] for k in range(4))
         heading = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
         return Outcome(end_state=state[:, -1, :].copy(), pivot=pos, heading=heading,
-                       joints=trajectory[:, :, 1 + self.joint_qpos], reason=reason)
+                       joints=trajectory[:, :, 1 + self.joint_qpos], reason=reason, states=trajectory)

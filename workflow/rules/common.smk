@@ -53,17 +53,37 @@ FIG11 = {robot: broken for robot, broken in config["figures"]["fig11"].items() i
 EXAMPLES = [(robot, broken) for robot, sets in config["rrt"]["examples"].items() if robot in STUDY for broken in sets]
 
 
+def shard_jobs():
+    """(name suffix, robot, failure sets) of each job of a per-set stage: the study's sets
+    of each robot in shards of `shard` sets, learned or evaluated in lockstep in one job; then
+    the one-set job pattern for any set outside them (a figure's example set, a file asked
+    for by hand), which makes every job when the shard size is 1."""
+    size = config["shard"]
+    jobs = [] if size == 1 else [
+        (f"_{robot}_{k // size}", robot, SETS[robot][k:k + size]) for robot in STUDY for k in range(0, len(SETS[robot]), size)]
+    return jobs + [("", "{robot}", ["{broken}"])]
+
+
+def shard_sets(wildcards, output):
+    """The failure sets a job writes, from its output files ({broken}.json or .csv)."""
+    return " ".join(os.path.splitext(os.path.basename(f))[0] for f in output)
+
+
 def per_set(pattern, strategies=("r", "a", "m")):
     """`pattern` expanded over every study robot, its failure sets and the strategies."""
     return [pattern.format(robot=r, broken=b, strategy=s) for r in STUDY for b in SETS[r] for s in strategies]
 
 
-def strategy_primitives(wildcards):
+def primitives_file(robot, strategy, broken):
     """r: the healthy predefined primitives; a: adapted to the failure; m: task-based for it."""
-    if wildcards.strategy == "r":
-        return f"results/primitives/{wildcards.robot}/predefined.json"
-    kind = {"a": "adapted", "m": "taskbased"}[wildcards.strategy]
-    return f"results/primitives/{wildcards.robot}/{kind}/{wildcards.broken}.json"
+    if strategy == "r":
+        return f"results/primitives/{robot}/predefined.json"
+    kind = {"a": "adapted", "m": "taskbased"}[strategy]
+    return f"results/primitives/{robot}/{kind}/{broken}.json"
+
+
+def strategy_primitives(wildcards):
+    return primitives_file(wildcards.robot, wildcards.strategy, wildcards.broken)
 
 
 def caption(name):

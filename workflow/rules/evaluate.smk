@@ -7,27 +7,42 @@ EXECUTE_SETTINGS = ("seed", "module", "cpg")
 RUN_PARTS = {"primitives": ("virtual_goal",), "rrt": tuple(k for k in config["rrt"] if k != "examples")}
 
 
-rule evaluate:
-    input:
-        model="results/models/{robot}.xml",
-        primitives=strategy_primitives,
-    output:
-        trials="results/trials/{robot}/{strategy}/{broken}.csv",
-        details="results/trials/{robot}/{strategy}/{broken}.json",
-    wildcard_constraints:
-        strategy="r|a|m",
-    params:
-        settings=lambda wildcards: settings(*RUN_SETTINGS, **RUN_PARTS),
-        code=RUN_CODE,
-    threads: config["threads"]
-    log:
-        "results/logs/evaluate/{robot}/{strategy}/{broken}.log",
-    benchmark:
-        "results/benchmarks/evaluate/{robot}/{strategy}/{broken}.tsv"
-    shell:
-        "modexp evaluate --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
-        " --strategy {wildcards.strategy} --primitives {input.primitives} --settings {params.settings:q}"
-        " --threads {threads} --out {output.trials} --details {output.details} 2> {log}"
+# One job per strategy and shard of failure sets (common.smk, shard_jobs): the shard's
+# rrt.runs x sets RRT-MP trees grow in lockstep, one batch of rollouts per iteration.
+for suffix, robot, shard in shard_jobs():
+    for strategy in ("r", "a", "m") if suffix else ("{strategy}",):
+        label = f"shard{suffix.rsplit('_', 1)[-1]}" if suffix else "{broken}"
+
+        rule:
+            name:
+                f"evaluate_{strategy}{suffix}" if suffix else "evaluate"
+            input:
+                model=f"results/models/{robot}.xml",
+                primitives=strategy_primitives if not suffix else
+                list(dict.fromkeys(primitives_file(robot, strategy, broken) for broken in shard)),
+            output:
+                trials=[f"results/trials/{robot}/{strategy}/{broken}.csv" for broken in shard],
+                details=[f"results/trials/{robot}/{strategy}/{broken}.json" for broken in shard],
+            wildcard_constraints:
+                strategy="r|a|m",
+            params:
+                settings=lambda wildcards: settings(*RUN_SETTINGS, **RUN_PARTS),
+                code=RUN_CODE,
+                robot=lambda wildcards, output: output[0].split("/")[2],
+                strategy=lambda wildcards, output: output[0].split("/")[3],
+                sets=lambda wildcards, output: shard_sets(wildcards, output.trials),
+            threads: config["threads"]
+            log:
+                f"results/logs/evaluate/{robot}/{strategy}/{label}.log",
+            benchmark:
+                f"results/benchmarks/evaluate/{robot}/{strategy}/{label}.tsv"
+            shell:
+                "modexp evaluate --model {input.model} --robot {params.robot} --broken {params.sets}"
+                " --strategy {params.strategy} --primitives {input.primitives} --settings {params.settings:q}"
+                " --threads {threads} --out {output.trials} --details {output.details} 2> {log}"
+
+        if suffix:
+            workflow.ruleorder(f"evaluate_{strategy}{suffix}", "evaluate")
 
 
 rule execute:

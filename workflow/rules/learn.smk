@@ -23,41 +23,57 @@ rule predefined:
         " --settings {params.settings:q} --threads {threads} --out {output} 2> {log}"
 
 
-rule adapted:
-    input:
-        model="results/models/{robot}.xml",
-        start="results/primitives/{robot}/predefined.json",
-    output:
-        "results/primitives/{robot}/adapted/{broken}.json",
-    params:
-        settings=lambda wildcards: settings(*LEARN_SETTINGS, **PREDEFINED),
-        code=LEARN_CODE,
-    threads: config["threads"]
-    log:
-        "results/logs/adapted/{robot}/{broken}.log",
-    benchmark:
-        "results/benchmarks/adapted/{robot}/{broken}.tsv"
-    shell:
-        "modexp adapted --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
-        " --start {input.start} --settings {params.settings:q} --threads {threads} --out {output} 2> {log}"
+# adapted and taskbased: one job per shard of failure sets (common.smk, shard_jobs), all swarms
+# of all its sets advancing together, one batch of rollouts per PSO iteration.
+for suffix, robot, shard in shard_jobs():
+    label = f"shard{suffix.rsplit('_', 1)[-1]}" if suffix else "{broken}"
 
+    rule:
+        name:
+            f"adapted{suffix}"
+        input:
+            model=f"results/models/{robot}.xml",
+            start=f"results/primitives/{robot}/predefined.json",
+        output:
+            [f"results/primitives/{robot}/adapted/{broken}.json" for broken in shard],
+        params:
+            settings=lambda wildcards: settings(*LEARN_SETTINGS, **PREDEFINED),
+            code=LEARN_CODE,
+            robot=lambda wildcards, output: output[0].split("/")[2],
+            sets=shard_sets,
+        threads: config["threads"]
+        log:
+            f"results/logs/adapted/{robot}/{label}.log",
+        benchmark:
+            f"results/benchmarks/adapted/{robot}/{label}.tsv"
+        shell:
+            "modexp adapted --model {input.model} --robot {params.robot} --broken {params.sets}"
+            " --start {input.start} --settings {params.settings:q} --threads {threads} --out {output} 2> {log}"
 
-rule taskbased:
-    input:
-        model="results/models/{robot}.xml",
-    output:
-        "results/primitives/{robot}/taskbased/{broken}.json",
-    params:
-        settings=lambda wildcards: settings(*LEARN_SETTINGS, **TASKBASED),
-        code=LEARN_CODE,
-    threads: config["threads"]
-    log:
-        "results/logs/taskbased/{robot}/{broken}.log",
-    benchmark:
-        "results/benchmarks/taskbased/{robot}/{broken}.tsv"
-    shell:
-        "modexp taskbased --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
-        " --settings {params.settings:q} --threads {threads} --out {output} 2> {log}"
+    rule:
+        name:
+            f"taskbased{suffix}"
+        input:
+            model=f"results/models/{robot}.xml",
+        output:
+            [f"results/primitives/{robot}/taskbased/{broken}.json" for broken in shard],
+        params:
+            settings=lambda wildcards: settings(*LEARN_SETTINGS, **TASKBASED),
+            code=LEARN_CODE,
+            robot=lambda wildcards, output: output[0].split("/")[2],
+            sets=shard_sets,
+        threads: config["threads"]
+        log:
+            f"results/logs/taskbased/{robot}/{label}.log",
+        benchmark:
+            f"results/benchmarks/taskbased/{robot}/{label}.tsv"
+        shell:
+            "modexp taskbased --model {input.model} --robot {params.robot} --broken {params.sets}"
+            " --settings {params.settings:q} --threads {threads} --out {output} 2> {log}"
+
+    if suffix:  # a shard's job, not the one-set rule, makes the shard's files
+        workflow.ruleorder(f"adapted{suffix}", "adapted")
+        workflow.ruleorder(f"taskbased{suffix}", "taskbased")
 
 
 rule learn:

@@ -25,6 +25,7 @@ properties:
     default: []
   robot_dir: {type: string, default: config/robots}
   threads: {type: integer, minimum: 1, default: 2}
+  shard: {type: integer, minimum: 1, default: 10}
   module:
     type: object
     additionalProperties: false
@@ -50,6 +51,7 @@ properties:
     properties:
       timestep: {type: number, exclusiveMinimum: 0, maximum: 0.05, default: 0.01}
       integrator: {enum: [Euler, RK4, implicit, implicitfast], default: implicitfast}
+      cone: {enum: [pyramidal, elliptic], default: pyramidal}
       friction:
         type: array
         items: {type: number, minimum: 0}
