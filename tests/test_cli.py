@@ -60,6 +60,11 @@ def test_same_seed_same_results_at_one_and_two_threads(tmp_path, smoke_config):
         assert run.returncode == 0, run.stderr
         outputs[threads] = [path.read_bytes() for path in (learned, trials, tmp_path / f"details{threads}.json")]
     assert outputs[1] == outputs[2]  # byte-identical: no timings in results
+    shard = [tmp_path / f"shard{k}.json" for k in range(2)]
+    run = modexp("evaluate", "--model", model, "--robot", "quadropod", "--broken", "2-6", "none", "--strategy", "m",
+                 "--primitives", learned, learned, "--settings", settings, "--out", *shard, "--details", shard[0])
+    assert run.returncode == 2 and "--details names 1 files for 2 failure sets" in run.stderr
+    assert not any(path.exists() for path in shard)
 
 
 @pytest.mark.parametrize("content,problem", [

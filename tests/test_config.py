@@ -30,6 +30,8 @@ def test_paper_config_has_the_papers_numbers(paper_config):
     (lambda c: c["cpg"].update(tempo=1), "tempo"),
     (lambda c: c.update(colour="red"), "colour"),
     (lambda c: c["figures"].update(fig11={"Dog": "1"}), "Dog"),
+    (lambda c: c["physics"].update(cone="round"), "cone"),
+    (lambda c: c.update(shard=0), "shard"),
 ])
 def test_schema_refuses_bad_values_naming_the_key(paper_config, edit, key):
     config = copy.deepcopy(paper_config)

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from modexp.failure import Failure
-from modexp.rrt_mp import plan, replay
+from modexp import lockstep
+from modexp.rrt_mp import grow, plan, replay
 
 
 def primitives(learner, seed=4):
@@ -114,3 +115,17 @@ def test_goal_on_the_path_cuts_the_last_primitive_where_it_enters_the_goal(quadr
     assert np.allclose(replay(quadropod, [step], Failure()), result.tree.pivots[result.goal_node], atol=1e-9)
     s["rrt"]["goal_on_path"] = False  # the paper's check: only where the primitive ends
     assert not plan(quadropod, x, Failure(), np.random.default_rng(0), s).success
+
+
+def test_trees_grown_in_lockstep_give_the_plans_of_one_tree_at_a_time(quadropod, near_goal):
+    """A shard's runs share batches; each run's plan must not depend on which others share them."""
+    runs = [(Failure(), 5), (Failure.at_start([3]), 0), (Failure.at_start([1, 6]), 2)]
+    alone = [plan(quadropod, primitives(quadropod), f, np.random.default_rng(seed), near_goal) for f, seed in runs]
+    together = lockstep.run(quadropod, [grow(quadropod, primitives(quadropod), f, np.random.default_rng(seed), near_goal)
+                                        for f, seed in runs])
+    assert any(r.success for r in alone) and len({r.iterations for r in alone}) > 1
+    for one, shared in zip(alone, together):
+        assert (one.success, one.iterations, one.simulations, one.cache_hits) == \
+            (shared.success, shared.iterations, shared.simulations, shared.cache_hits)
+        assert one.plan_nodes == shared.plan_nodes and one.tree.parent == shared.tree.parent
+        assert np.array_equal(np.array(one.tree.pivots), np.array(shared.tree.pivots))

@@ -92,7 +92,8 @@ def test_changing_the_planner_reruns_only_the_evaluation_and_what_follows(smoke_
     run = snakemake(smoke_study, "-n", overlays=[overlay])
     out = run.stdout + run.stderr
     assert run.returncode == 0
-    jobs = {line.split()[0] for line in out.split("Job stats:")[1].split("Reasons")[0].splitlines()[3:] if line.strip()}
+    jobs = {line.split()[0].split("_")[0] for line in out.split("Job stats:")[1].split("Reasons")[0].splitlines()[3:]
+            if line.strip()}  # a shard's job is named after its stage: adapted_lizard_0
     assert "evaluate" in jobs and "tables" in jobs
     assert not jobs & {"model", "predefined", "adapted", "taskbased"}
 
@@ -122,8 +123,9 @@ def test_changing_the_taskbased_learner_reruns_only_strategy_m(smoke_study, tmp_
     overlay.write_text("primitives: {taskbased_learner: single}\n")
     run = snakemake(smoke_study, "-n", overlays=[overlay])
     jobs = planned(run)
-    assert jobs["taskbased"] >= 1 and "predefined" not in jobs and "adapted" not in jobs
-    assert "strategy=r" not in run.stdout and "strategy=a" not in run.stdout
+    assert jobs["taskbased_quadropod_0"] == 1 and "predefined" not in jobs
+    assert not [name for name in jobs if name.startswith(("adapted", "evaluate_r", "evaluate_a"))]
+    assert "evaluate_m_quadropod_0" in jobs and "strategy=r" not in run.stdout and "strategy=a" not in run.stdout
 
 
 def test_lint_is_clean_but_for_the_environment_lint_kept_on_purpose():
@@ -134,12 +136,16 @@ def test_lint_is_clean_but_for_the_environment_lint_kept_on_purpose():
     assert lints and set(lints) == {"* Specify a conda environment or container for each rule.:"}
 
 
-def test_every_result_file_is_byte_identical_at_one_and_two_threads(smoke_study, tmp_path):
-    """Results are pure functions of config, code and seed: no timings, no thread dependence."""
+def test_every_result_file_is_byte_identical_at_any_thread_count_and_shard_size(smoke_study, tmp_path):
+    """Results are pure functions of config, code and seed: no timings, no dependence on the
+    threads or on the shard size (the smoke study: one shard of each robot's sets, against a
+    job per set)."""
     import hashlib
 
-    run = snakemake(tmp_path, "--config", "threads=1")
+    run = snakemake(tmp_path, "--config", "threads=1", "shard=1")
     assert run.returncode == 0, run.stderr[-3000:]
+    shard = "results/logs/evaluate/quadropod/a/shard0.log"
+    assert (smoke_study / shard).exists() and not (tmp_path / shard).exists()
 
     def digests(root):
         files = [p for d in ("primitives", "trials", "tables", "figures") for p in (root / "results" / d).rglob("*")

@@ -26,7 +26,7 @@ show-failed-logs: true
 slurm-status-command: squeue
 
 default-resources:
-  runtime: 60                   # minutes; the learning and evaluation jobs take under a minute
+  runtime: 60                   # minutes; a shard of 10 failure sets (config `shard`) takes 5-10 on 2 CPUs
   mem_mb: 1000
   # MODEXP_SLURM_PARTITION unset: the plugin takes the partition sinfo marks as the default (*).
   # repr: Snakemake reads a resource value as Python, and a partition may be called `all`.
@@ -44,19 +44,6 @@ default-resources:
 # Only the heavy rules become SLURM jobs (every other rule is a localrule, see the Snakefile).
 # Each asks for --cpus-per-task = its threads, the workflow's config key `threads` (2 by default,
 # config/config.yaml), so that a 2-CPU node runs it. On bigger nodes raise it for all four rules
-# with `--config threads=8` (or one rule: `--set-threads evaluate=8`), never above the CPUs of a
-# node of the partition: such a job pends for ever (squeue: Reason=PartitionConfig).
-# Memory: the smoke study's jobs peak at 150 MB (results/benchmarks, max_rss).
-set-resources:
-  predefined:
-    mem_mb: 1000
-    runtime: 60
-  adapted:
-    mem_mb: 1000
-    runtime: 60
-  taskbased:
-    mem_mb: 1000
-    runtime: 60
-  evaluate:
-    mem_mb: 1000
-    runtime: 60
+# with `--config threads=8`, never above the CPUs of a node of the partition: such a job pends for ever (squeue: Reason=PartitionConfig).
+# Memory: the smoke study's jobs peak at 150 MB (results/benchmarks, max_rss). These defaults are
+# every job's: a shard's job is named after its stage, robot and shard (adapted_lizard_3).
