@@ -4,8 +4,8 @@ import copy
 
 import pytest
 
-from modexp.failure import Failure
 from modexp import lockstep
+from modexp.failure import Failure
 from modexp.primitive import learn_predefined, learn_taskbased, predefined_job, seed_for, taskbased_job
 
 

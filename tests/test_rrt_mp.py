@@ -3,8 +3,8 @@ import copy
 import numpy as np
 import pytest
 
-from modexp.failure import Failure
 from modexp import lockstep
+from modexp.failure import Failure
 from modexp.rrt_mp import grow, plan, replay
 
 
