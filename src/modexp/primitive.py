@@ -20,7 +20,7 @@ from .failure import Failure
 from .model import compile_model, model_xml
 from .pso import PSO, CooperativePSO
 from .robot import Robot
-from .simulation import REASONS, Simulator
+from .simulation import REASONS, Backend, simulator
 
 log = logging.getLogger("modexp")
 TRAJECTORY_STRIDE = 5  # keep every 5th pivot position in the JSON: smooth enough to draw
@@ -36,7 +36,7 @@ def seed_for(study_seed: int, *keys) -> np.random.SeedSequence:
 class Learner:
     """A robot model in simulation, with the CPG settings that turn x^p into controls."""
 
-    sim: Simulator
+    sim: Backend
     settings: dict
     start: np.ndarray  # full physics start state
 
@@ -53,8 +53,9 @@ class Learner:
 
     @classmethod
     def of_model(cls, model: mujoco.MjModel, settings: dict, threads: int = 1) -> "Learner":
-        """A compiled model, e.g. a perturbed one (the reality gap)."""
-        sim = Simulator(model, threads)
+        """A compiled model, e.g. a perturbed one (the reality gap), on the `physics.backend`
+        of the settings (the C backend where a stage's settings carry no physics)."""
+        sim = simulator(model, settings.get("physics", {}).get("backend", "mujoco"), threads)
         return cls(sim, settings, sim.initial_state())
 
     @property

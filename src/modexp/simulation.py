@@ -9,6 +9,7 @@ over, touched an obstacle, diverged) are flagged, never raised.
 from __future__ import annotations
 
 import copy
+import importlib.util
 from dataclasses import dataclass
 
 import mujoco
@@ -42,14 +43,35 @@ class Outcome:
         return self.reason == FEASIBLE
 
 
-class Simulator:
-    """One compiled model, a persistent rollout thread pool, and the failures' model copies."""
+BACKENDS = ("mujoco", "warp")
+WARP_MISSING = "physics.backend warp needs MuJoCo Warp, which is not installed: pip install -e '.[warp]'"
 
-    def __init__(self, model: mujoco.MjModel, nthread: int = 1):
+
+def warp_installed() -> bool:
+    """Whether the `warp` extra is installed (checked before a study starts, without importing it)."""
+    return all(importlib.util.find_spec(name) is not None for name in ("warp", "mujoco_warp"))
+
+
+def simulator(model: mujoco.MjModel, backend: str = "mujoco", nthread: int = 1):
+    """The `physics.backend` simulator of a compiled model: MuJoCo's C rollout (default, float64,
+    many threads) or MuJoCo Warp (float32, thousands of worlds on a GPU; the `warp` extra)."""
+    if backend == "mujoco":
+        return Simulator(model, nthread)
+    if backend == "warp":
+        if not warp_installed():
+            raise ValueError(WARP_MISSING)
+        from .simulation_warp import WarpSimulator
+
+        return WarpSimulator(model, nthread)
+    raise ValueError(f"physics.backend: {backend!r} is not one of {', '.join(BACKENDS)}")
+
+
+class Backend:
+    """What every backend shares: the host model, its state layout, the failures as inputs and
+    the outcome of a batch, so infeasibility means the same whichever physics ran."""
+
+    def __init__(self, model: mujoco.MjModel):
         self.model = model
-        self.nthread = max(1, int(nthread))
-        self.pool = rollout.Rollout(nthread=self.nthread if self.nthread > 1 else 0)
-        self.datas = [mujoco.MjData(model) for _ in range(self.nthread)]
         self.nstate = mujoco.mj_stateSize(model, STATE)
         self._failed_models: dict[Failure, mujoco.MjModel] = {Failure(): model}
         sensor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, CONTACT_SENSOR)
@@ -57,7 +79,7 @@ class Simulator:
         self.joint_qpos = joint_qpos(model, model.nu)
 
     def close(self):
-        self.pool.close()
+        pass
 
     def initial_state(self) -> np.ndarray:
         """The model's start pose (the scene's start), at rest, joints at 0."""
@@ -77,8 +99,9 @@ class Simulator:
             self._failed_models[failure] = failed
         return self._failed_models[failure]
 
-    def run(self, states: np.ndarray, controls: np.ndarray, failures) -> Outcome:
-        """Roll out a batch. `failures` is one Failure for the whole batch or one per rollout."""
+    def _inputs(self, states, controls, failures):
+        """(states, controls, locks, failures), one row per rollout: a stuck joint is locked
+        (its equality constraint on in `locks`) and its control is its stuck angle."""
         states = np.atleast_2d(np.asarray(states, dtype=float))
         controls = np.array(controls, dtype=float)
         batch, nstep = controls.shape[0], controls.shape[1]
@@ -91,28 +114,47 @@ class Simulator:
             for joint, angle in zip(failure.joints, failure.angles):
                 controls[k, :, joint] = angle
                 locks[k, :, joint] = 1
+        return states, controls, locks, failures
+
+    def _outcome(self, qpos: np.ndarray, end_state: np.ndarray, touched: np.ndarray, diverged: np.ndarray) -> Outcome:
+        """The outcome from the qpos trajectory (batch, steps + 1, nq), start included."""
+        pos, quat = qpos[:, :, 0:3], qpos[:, :, 3:7]
+        reason = np.full(qpos.shape[0], FEASIBLE)
+        reason[touched] = TOUCHED_OBSTACLE
+        up_z = 1.0 - 2.0 * (quat[:, :, 1] ** 2 + quat[:, :, 2] ** 2)
+        reason[(up_z < 0).any(axis=1)] = TURNED_OVER
+        reason[diverged] = DIVERGED
+        w, x, y, z = (quat[:, -1, k] for k in range(4))
+        heading = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+        return Outcome(end_state=end_state, pivot=pos, heading=heading, joints=qpos[:, :, self.joint_qpos],
+                       reason=reason)
+
+
+class Simulator(Backend):
+    """One compiled model, a persistent rollout thread pool, and the failures' model copies."""
+
+    def __init__(self, model: mujoco.MjModel, nthread: int = 1):
+        super().__init__(model)
+        self.nthread = max(1, int(nthread))
+        self.pool = rollout.Rollout(nthread=self.nthread if self.nthread > 1 else 0)
+        self.datas = [mujoco.MjData(model) for _ in range(self.nthread)]
+
+    def close(self):
+        self.pool.close()
+
+    def run(self, states: np.ndarray, controls: np.ndarray, failures) -> Outcome:
+        """Roll out a batch. `failures` is one Failure for the whole batch or one per rollout."""
+        states, controls, locks, failures = self._inputs(states, controls, failures)
         models = [self.model_for(f) for f in failures]
         if all(m is models[0] for m in models):
             models = models[0]  # one failure set: hand rollout the model once
         with np.errstate(all="ignore"):
             state, sensordata = self.pool.rollout(models, self.datas, states, np.concatenate([controls, locks], axis=2),
                                                   control_spec=CONTROL)
-        return self._outcome(states, state, sensordata)
-
-    def _outcome(self, start: np.ndarray, state: np.ndarray, sensordata: np.ndarray) -> Outcome:
-        qpos = slice(1, 1 + self.model.nq)  # the full physics state starts with time
-        trajectory = np.concatenate([start[:, None, :], state], axis=1)
-        root = trajectory[:, :, qpos]
-        pos, quat = root[:, :, 0:3], root[:, :, 3:7]
-        reason = np.full(state.shape[0], FEASIBLE)
+        trajectory = np.concatenate([states[:, None, :], state], axis=1)
+        touched = np.zeros(state.shape[0], dtype=bool)
         if self._contact is not None:
-            reason[(sensordata[:, :, self._contact] > 0).any(axis=1)] = TOUCHED_OBSTACLE
-        up_z = 1.0 - 2.0 * (quat[:, :, 1] ** 2 + quat[:, :, 2] ** 2)
-        reason[(up_z < 0).any(axis=1)] = TURNED_OVER
+            touched = (sensordata[:, :, self._contact] > 0).any(axis=1)
         time = trajectory[:, :, 0]
         diverged = ~np.isfinite(trajectory).all(axis=(1, 2)) | (np.diff(time, axis=1) <= 0).any(axis=1)
-        reason[diverged] = DIVERGED
-        w, x, y, z = (quat[:, -1, k] for k in range(4))
-        heading = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-        return Outcome(end_state=state[:, -1, :].copy(), pivot=pos, heading=heading,
-                       joints=trajectory[:, :, 1 + self.joint_qpos], reason=reason)
+        return self._outcome(trajectory[:, :, 1:1 + self.model.nq], state[:, -1, :].copy(), touched, diverged)
