@@ -2,10 +2,15 @@
 # environment on first use and installs modexp with everything it needs.
 #   make study CONFIG="config/quick.yaml my.yaml"   overlays, checked first (file and line named)
 #   make study CORES=4                              limit the cores (default: every core)
+#   make test EXTRAS=warp                           with optional dependencies (pyproject.toml), e.g. MuJoCo Warp
 PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
 CORES ?= all
+EXTRAS ?=
+comma := ,
+# one stamp per set of extras, so `make test EXTRAS=warp` installs the extra into an existing .venv
+STAMP := $(BIN)/.installed$(if $(strip $(EXTRAS)),-$(subst $(comma),-,$(strip $(EXTRAS))))
 CONFIG ?=
 CONFIGFILES = $(if $(strip $(CONFIG)),--configfile $(CONFIG))
 # A run killed by a signal or a power loss leaves Snakemake's lock behind: removed when no
@@ -14,13 +19,13 @@ RECOVER = $(BIN)/modexp config $(CONFIG) && $(BIN)/python scripts/unlock_if_idle
 
 .PHONY: install study quick smoke test clean
 
-$(BIN)/.installed: pyproject.toml
+$(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e .
+	$(BIN)/python -m pip install --quiet -e .$(if $(strip $(EXTRAS)),'[$(strip $(EXTRAS))]')
 	touch $@
 
-install: $(BIN)/.installed
+install: $(STAMP)
 
 study: install          ## the paper's full study (config/config.yaml and the CONFIG overlays)
 	$(RECOVER)

@@ -26,6 +26,9 @@ physics:
   timestep: 0.01                # s; dt/2 moves the healthy primitives' end points by little (README)
   integrator: implicitfast      # stable with the servos' velocity damping at this step
   friction: [1.0, 0.005, 0.0001]   # sliding, torsional, rolling; plastic on a hard floor
+  # mujoco: MuJoCo's C rollout, float64, the study's reference; warp: MuJoCo Warp, float32,
+  # thousands of worlds on one GPU (config/gpu.yaml), agrees within the README's tolerance
+  backend: mujoco
 
 cpg:
   tau: 2.0                      # s; one primitive moves ~3 module sizes: steps fine enough for a 1-size goal

@@ -25,6 +25,8 @@ shell.prefix(f'set -euo pipefail; export PATH="{os.path.dirname(sys.executable)}
 # The software is the project's virtual environment (pyproject.toml, `make install`); the
 # package registries it installs from are all this project's machines reach.
 STUDY = config["robots"]
+# What the simulating stages read of physics: the backend (the model file carries the rest).
+BACKEND = {"physics": ("backend",)}
 MODELLED = study_robots(config)
 
 

@@ -4,7 +4,7 @@ RUN_CODE = code_hash("evaluation")
 EXECUTE_SETTINGS = ("seed", "module", "cpg")
 # What the runs read of primitives and rrt: not how the primitives were learned, nor which
 # trees Fig. 8 draws (adding an example must not rerun every evaluation).
-RUN_PARTS = {"primitives": ("virtual_goal",), "rrt": tuple(k for k in config["rrt"] if k != "examples")}
+RUN_PARTS = {"primitives": ("virtual_goal",), "rrt": tuple(k for k in config["rrt"] if k != "examples"), **BACKEND}
 
 
 rule evaluate:
@@ -39,7 +39,7 @@ rule execute:
     wildcard_constraints:
         strategy="r|a|m",
     params:
-        settings=lambda wildcards: settings(*EXECUTE_SETTINGS, primitives=("virtual_goal",)),
+        settings=lambda wildcards: settings(*EXECUTE_SETTINGS, primitives=("virtual_goal",), **BACKEND),
         code=RUN_CODE,
     log:
         "results/logs/execute/{robot}/{strategy}/{broken}.log",

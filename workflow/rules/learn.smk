@@ -11,7 +11,7 @@ rule predefined:
     output:
         "results/primitives/{robot}/predefined.json",
     params:
-        settings=lambda wildcards: settings(*LEARN_SETTINGS, **PREDEFINED),
+        settings=lambda wildcards: settings(*LEARN_SETTINGS, **BACKEND, **PREDEFINED),
         code=LEARN_CODE,
     threads: config["threads"]
     log:
@@ -30,7 +30,7 @@ rule adapted:
     output:
         "results/primitives/{robot}/adapted/{broken}.json",
     params:
-        settings=lambda wildcards: settings(*LEARN_SETTINGS, **PREDEFINED),
+        settings=lambda wildcards: settings(*LEARN_SETTINGS, **BACKEND, **PREDEFINED),
         code=LEARN_CODE,
     threads: config["threads"]
     log:
@@ -48,7 +48,7 @@ rule taskbased:
     output:
         "results/primitives/{robot}/taskbased/{broken}.json",
     params:
-        settings=lambda wildcards: settings(*LEARN_SETTINGS, **TASKBASED),
+        settings=lambda wildcards: settings(*LEARN_SETTINGS, **BACKEND, **TASKBASED),
         code=LEARN_CODE,
     threads: config["threads"]
     log:

@@ -1,4 +1,5 @@
 # Stage 1: robot file -> MuJoCo model of the robot in the scene, and its schematic.
+MODEL_PHYSICS = tuple(k for k in config["physics"] if k != "backend")  # the model file is the same on either backend
 
 
 rule model:
@@ -8,7 +9,7 @@ rule model:
         xml="results/models/{robot}.xml",
         schematic="results/models/{robot}.png",
     params:
-        settings=lambda wildcards: settings("module", "servo", "physics", scene=("start", "obstacles")),
+        settings=lambda wildcards: settings("module", "servo", scene=("start", "obstacles"), physics=MODEL_PHYSICS),
         code=code_hash("model", "schematic"),
     log:
         "results/logs/model/{robot}.log",

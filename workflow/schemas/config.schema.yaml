@@ -56,6 +56,7 @@ properties:
         minItems: 3
         maxItems: 3
         default: [1.0, 0.005, 0.0001]
+      backend: {enum: [mujoco, warp], default: mujoco}
     default: {}
   cpg:
     type: object
