@@ -65,9 +65,10 @@ def learning_per_job(config: dict) -> dict[str, int]:
             "taskbased": K * pso["particles"] * pso["iterations"] + K}
 
 
-def counted(config: dict, results: Path) -> tuple[dict, list[str]]:
+def counted(config: dict, run: dict, results: Path) -> tuple[dict, list[str]]:
     """The paper study's (robot -> (simulations of tau, rollouts of reality.tau)), and where
-    each count came from."""
+    each count came from: job counts from `config` (the paper's), simulations per job and per
+    RRT-MP run from the results of a run with config `run`."""
     notes, per_job = [], learning_per_job(config)
     measured = defaultdict(list)
     for path in sorted(results.glob("primitives/*/**/*.json")):
@@ -81,7 +82,7 @@ def counted(config: dict, results: Path) -> tuple[dict, list[str]]:
         mean = float(np.mean(values))
         notes.append(f"learning, {kind}: {mean:,.0f} simulations per job, the mean of {len(values)} jobs in {results}"
                      f" (the paper config's formula: {per_job[kind]:,})")
-        if config["pso"] == load(ROOT)["pso"]:
+        if run["pso"] == config["pso"]:
             per_job[kind] = mean  # a run at the paper's PSO budget: its own count
     if not measured:
         notes.append(f"learning: no primitives under {results}; the formula the JSONs record, {per_job}")
@@ -132,7 +133,7 @@ def main() -> None:
     for robot in args.robots:
         learner = Learner.build(load_robot(robot_path(paper, robot)), paper, args.threads)
         steps = args.steps or STEPS[args.device] or learner.nstep
-        c_rate = rate(learner.sim, learner, 4 * paper["pso"]["particles"], steps, repeats=3)
+        c_rate = rate(learner.sim, learner, 4 * paper["pso"]["particles"], learner.nstep, repeats=3)  # whole rollouts: cheap here
         print(f"{robot}: C backend, {args.threads} threads, batch {4 * paper['pso']['particles']}: "
               f"{c_rate:,.0f} steps/s, {c_rate / learner.nstep:,.1f} simulations/s (tau = {learner.nstep} steps)")
         warp = WarpSimulator(learner.sim.model, device=args.device)
@@ -146,8 +147,7 @@ def main() -> None:
         rates[robot] = (c_rate, best, learner.nstep)
         warp.close()
         learner.sim.close()
-    config = load(ROOT, *args.config)
-    totals, notes = counted(config, Path(args.results))
+    totals, notes = counted(paper, load(ROOT, *args.config), Path(args.results))
     print("\nthe paper study's physics:")
     for note in notes:
         print(f"  {note}")

@@ -54,19 +54,24 @@ def test_rollouts_are_bit_identical_at_one_and_two_threads(smoke_config):
     one.sim.close(), two.sim.close()
 
 
-def test_infeasible_rollouts_are_flagged_and_get_the_worst_cost(quadropod):
-    x = random_x(quadropod, 1)
-    upside_down = quadropod.start.copy()
+def infeasible_starts(learner) -> np.ndarray:
+    """Start states whose rollouts are feasible, turn over, diverge and touch the wall (in that
+    order), for the infeasibility flags of every backend."""
+    upside_down = learner.start.copy()
     upside_down[4:8] = [0, 1, 0, 0]  # rotated 180 degrees about x
     upside_down[3] += 0.1
-    diverging = quadropod.start.copy()
-    diverging[1 + quadropod.sim.model.nq:] = 1e30  # absurd velocities
-    near_wall = quadropod.start.copy()
+    diverging = learner.start.copy()
+    diverging[1 + learner.sim.model.nq:] = 1e30  # absurd velocities
+    near_wall = learner.start.copy()
+    wall = learner.settings["scene"]["obstacles"][0]
+    near_wall[1] = (wall["x"] - wall["length"] / 2 - 1.2) * learner.size  # the front leg reaches into the wall
+    return np.stack([learner.start, upside_down, diverging, near_wall])
+
+
+def test_infeasible_rollouts_are_flagged_and_get_the_worst_cost(quadropod):
+    x = random_x(quadropod, 1)
     size = quadropod.size
-    wall = quadropod.settings["scene"]["obstacles"][0]
-    near_wall[1] = (wall["x"] - wall["length"] / 2 - 1.2) * size  # the front leg reaches into the wall
-    states = np.stack([quadropod.start, upside_down, diverging, near_wall])
-    out = quadropod.sim.run(states, quadropod.controls(np.repeat(x, 4, axis=0)), Failure())
+    out = quadropod.sim.run(infeasible_starts(quadropod), quadropod.controls(np.repeat(x, 4, axis=0)), Failure())
     assert out.reason.tolist() == [FEASIBLE, TURNED_OVER, DIVERGED, TOUCHED_OBSTACLE]
     start = quadropod.start_pivot()
     goal = np.repeat(cost.virtual_goal(start, 0.0, "forward", 100.0)[None], 4, axis=0)

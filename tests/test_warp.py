@@ -19,7 +19,7 @@ from modexp.primitive import Learner
 from modexp.robot import load_robot
 from modexp.simulation import DIVERGED, FEASIBLE, TOUCHED_OBSTACLE, TURNED_OVER, simulator
 
-from test_simulation import random_x
+from test_simulation import infeasible_starts, random_x
 
 # Module sizes: a quarter of the goal radius d_goal (1 module size), so a plan that reaches the
 # goal on one backend ends within the goal region's margin on the other.
@@ -76,15 +76,7 @@ def test_stuck_joints_hold_their_angles(lizard, warp_lizard):
 
 
 def test_infeasible_rollouts_are_flagged_like_the_c_backend(quadropod, warp_quadropod):
-    upside_down = quadropod.start.copy()
-    upside_down[4:8] = [0, 1, 0, 0]  # rotated 180 degrees about x
-    upside_down[3] += 0.1
-    diverging = quadropod.start.copy()
-    diverging[1 + quadropod.sim.model.nq:] = 1e30  # absurd velocities
-    near_wall = quadropod.start.copy()
-    wall = quadropod.settings["scene"]["obstacles"][0]
-    near_wall[1] = (wall["x"] - wall["length"] / 2 - 1.2) * quadropod.size  # the front leg reaches into the wall
-    states = np.stack([quadropod.start, upside_down, diverging, near_wall])
+    states = infeasible_starts(quadropod)
     controls = quadropod.controls(np.repeat(random_x(quadropod, 1), 4, axis=0), 60)
     c = quadropod.sim.run(states, controls, Failure())
     with np.errstate(all="ignore"):
@@ -129,3 +121,11 @@ def test_warp_backend_without_the_extra_is_one_clear_error(monkeypatch, quadropo
         check(dict(smoke_config, physics=dict(smoke_config["physics"], backend="warp")))
     with pytest.raises(ValueError, match="physics.backend: 'bullet' is not one of mujoco, warp"):
         simulator(quadropod.sim.model, "bullet")
+
+
+def test_the_gpu_overlay_runs_the_paper_study_on_the_warp_backend():
+    _warp()
+    from conftest import load_config
+
+    config = load_config("gpu.yaml")
+    assert config["physics"]["backend"] == "warp" and config["pso"] == load_config()["pso"]
