@@ -11,7 +11,7 @@ rule predefined:
     output:
         "results/primitives/{robot}/predefined.json",
     params:
-        settings=lambda wildcards: settings(*LEARN_SETTINGS, **PREDEFINED),
+        settings=lambda wildcards: settings(*LEARN_SETTINGS, **BACKEND, **PREDEFINED),
         code=LEARN_CODE,
     threads: config["threads"]
     log:
@@ -37,7 +37,7 @@ for suffix, robot, shard in shard_jobs():
         output:
             [f"results/primitives/{robot}/adapted/{broken}.json" for broken in shard],
         params:
-            settings=lambda wildcards: settings(*LEARN_SETTINGS, **PREDEFINED),
+            settings=lambda wildcards: settings(*LEARN_SETTINGS, **BACKEND, **PREDEFINED),
             code=LEARN_CODE,
             robot=lambda wildcards, output: output[0].split("/")[2],
             sets=shard_sets,
@@ -58,7 +58,7 @@ for suffix, robot, shard in shard_jobs():
         output:
             [f"results/primitives/{robot}/taskbased/{broken}.json" for broken in shard],
         params:
-            settings=lambda wildcards: settings(*LEARN_SETTINGS, **TASKBASED),
+            settings=lambda wildcards: settings(*LEARN_SETTINGS, **BACKEND, **TASKBASED),
             code=LEARN_CODE,
             robot=lambda wildcards, output: output[0].split("/")[2],
             sets=shard_sets,
