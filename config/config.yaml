@@ -84,6 +84,19 @@ figures:
   convergence: 3                # failure sets per robot, beside the healthy one, whose learning curves the supplementary figure draws
   fig11: {quadropod: 2-6, lizard: 3-7, dog: 5-9}   # one failure set per row of Fig. 11; rows of robots outside `robots` are skipped (the Dog's, unless it is a study robot)
 
+# Videos (the `videos` target, modexp.render): the Fig. 8 example plans and the Fig. 11 rows,
+# drawn offscreen. Not part of the study: they need an OpenGL backend (README, "Videos").
+render:
+  width: 960                    # px; a plan's camera frames start, wall and goal (~20 module sizes): a module stays ~30 px wide
+  height: 540                   # px; 16:9, the scene is longer (start to goal) than wide; Fig. 11 panes are half of each
+  fps: 25                       # frames per simulated second (real time); a divisor of the physics' 100 Hz, so each frame is a physics state
+  hold: 1.0                     # s the last frame stays, so the end pose can be seen before the video loops
+  azimuth: 90.0                 # degrees; the camera looks along +y: start left, goal right, as in Fig. 8
+  elevation: -55.0              # degrees below the horizon: steep enough that the wall hides little behind it, low enough to see the gait
+  margin: 1.1                   # camera distance over the least that shows everything: a little room at the edges
+  quality: 6                    # imageio-ffmpeg's 1-10 (H.264 CRF 20): sharp edges on the modules at a few hundred kB per video
+  gif: {width: 480, fps: 10}    # the small GIF beside each MP4 (slides, issues): half size, every 2.5th frame, ~1 MB
+
 # Fig. 12 (Sec. V-B): PSO on the "physical" robot from scratch and initialised with the
 # simulation's best. The physical robot is the nominal model perturbed (modexp.realitygap).
 reality:

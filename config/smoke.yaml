@@ -16,3 +16,9 @@ reality:
   iterations: 2
   nominal_iterations: 2
   seeds: 2
+render:
+  width: 384                    # small frames and few of them: the videos' tests take seconds
+  height: 216
+  fps: 10
+  hold: 0.5
+  gif: {width: 192, fps: 5}

@@ -179,6 +179,41 @@ def cmd_realitygap(args) -> None:
         table.to_csv(tmp, index=False, float_format="%.6g")
 
 
+def _render_settings(args) -> dict:
+    """--settings as the rules pass it, or the workflow's config (config/config.yaml in the
+    working directory and the --configfile overlays), as a user running it by hand has it."""
+    if args.settings is not None:
+        return _settings(args.settings)
+    from .config import load
+
+    return load(Path.cwd(), *[Path(f).resolve() for f in args.configfile])
+
+
+def cmd_render(args) -> None:
+    """A video of one run's plan; the model defaults to the study's, beside the plan's trials folder."""
+    from . import render  # first: it picks MuJoCo's OpenGL backend before anything imports mujoco
+    from .io import read_json
+
+    plan = read_json(args.plan, "trials")
+    model = args.model or Path(args.plan).resolve().parents[3] / "models" / f"{plan['robot']}.xml"
+    if not Path(model).is_file():
+        raise OSError(f"{model}: no such model file (give --model)")
+    shown = render.plan_video(plan, args.run, model, _render_settings(args), args.out, args.gif, args.html)
+    print(f"{args.out}: {shown['frames']} frames, {shown['duration']:.2f} s of plan, replay ends at"
+          f" {[round(float(v), 4) for v in shown['end']]}", file=sys.stderr)
+
+
+def cmd_render_primitives(args) -> None:
+    from . import render  # first, as in cmd_render
+    from .io import read_json
+
+    files = {"healthy": read_json(args.predefined, "primitives"), "a": read_json(args.adapted, "primitives"),
+             "m": read_json(args.taskbased, "primitives")}
+    shown = render.primitives_video(args.model, args.broken, files, _render_settings(args), args.out, args.gif,
+                                    args.html, args.robot)
+    print(f"{args.out}: {shown['frames']} frames", file=sys.stderr)
+
+
 def cmd_config(args) -> None:
     """Check config files as the workflow reads them, with the file, line or key in one line."""
     from .config import load
@@ -193,6 +228,15 @@ def _run_args(p, what: str) -> None:
     p.add_argument("--broken", default="none", help="failure set name: none, 3, 3-7-12")
     p.add_argument("--settings", required=True, help=f"JSON: {what}")
     p.add_argument("--threads", type=int, default=1, help="rollout threads")
+
+
+def _render_options(p) -> None:
+    p.add_argument("--out", required=True, help="output MP4")
+    p.add_argument("--gif", help="also a small GIF (render.gif)")
+    p.add_argument("--html", help="also an HTML page with the MP4 embedded (what the report shows)")
+    p.add_argument("--settings", help="JSON: module, cpg, scene, rrt and render sections (default: the config)")
+    p.add_argument("--configfile", nargs="*", default=[],
+                   help="without --settings: overlays on config/config.yaml of the working directory, e.g. config/smoke.yaml")
 
 
 def parser() -> argparse.ArgumentParser:
@@ -232,6 +276,21 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("config", help="check config overlays as the workflow would read them (run in the workflow's root)")
     p.add_argument("files", nargs="*", help="overlays on config/config.yaml, in Snakemake's --configfile order")
     p.set_defaults(func=cmd_config)
+    p = sub.add_parser("render", help="a video of one saved plan (MP4; optionally a GIF and an HTML page)")
+    p.add_argument("plan", help="a trials JSON, results/trials/{robot}/{strategy}/{broken}.json")
+    p.add_argument("--run", type=int, default=0, help="which run's plan (default 0, the run Fig. 8 draws)")
+    p.add_argument("--model", help="MJCF (default: results/models/{robot}.xml beside the plan's results folder)")
+    _render_options(p)
+    p.set_defaults(func=cmd_render)
+    p = sub.add_parser("render-primitives", help="a video of a Fig. 11 row: healthy, r, a and m primitives, 2 x 2")
+    p.add_argument("--model", required=True, help="MJCF from the model stage")
+    p.add_argument("--robot", default="", help="robot name for the labels")
+    p.add_argument("--broken", required=True, help="failure set name: none, 3, 3-7-12")
+    p.add_argument("--predefined", required=True, help="the healthy robot's predefined.json (healthy and r)")
+    p.add_argument("--adapted", required=True, help="adapted/{broken}.json (a)")
+    p.add_argument("--taskbased", required=True, help="taskbased/{broken}.json (m)")
+    _render_options(p)
+    p.set_defaults(func=cmd_render_primitives)
     p = sub.add_parser("tables", help="s-ratio, summary, Fig. 10 and speed tables from the trials")
     p.add_argument("--trials", nargs="+", required=True, help="trial CSVs of the evaluate stage")
     p.add_argument("--details", nargs="+", required=True, help="their JSON details (executed primitives)")

@@ -172,6 +172,26 @@ properties:
         default: {}
       convergence: {type: integer, minimum: 0, default: 3}
     default: {}
+  render:
+    type: object
+    additionalProperties: false
+    properties:
+      width: {type: integer, minimum: 64, multipleOf: 4, default: 960}
+      height: {type: integer, minimum: 64, multipleOf: 4, default: 540}
+      fps: {type: number, exclusiveMinimum: 0, default: 25}
+      hold: {type: number, minimum: 0, default: 1.0}
+      azimuth: {type: number, default: 90.0}
+      elevation: {type: number, minimum: -90, maximum: -5, default: -55.0}
+      margin: {type: number, minimum: 1, default: 1.1}
+      quality: {type: number, minimum: 1, maximum: 10, default: 6}
+      gif:
+        type: object
+        additionalProperties: false
+        properties:
+          width: {type: integer, minimum: 16, multipleOf: 2, default: 480}
+          fps: {type: number, exclusiveMinimum: 0, default: 10}
+        default: {}
+    default: {}
   reality:
     type: object
     additionalProperties: false
