@@ -1,7 +1,8 @@
 # modexp: the study "Automatic learning of motion primitives for modular robots" as a workflow.
 # Each stage is one file in workflow/rules; every rule is thin and calls the modexp package.
 # Targets: all (default), models, learn, trials, tables, figures, results/figures/fig12.png; see the
-# README for partial runs.
+# README for partial runs. `videos` (workflow/rules/render.smk) is not part of `all`: it needs an
+# OpenGL backend, and the study must run on a machine without one.
 from snakemake.utils import min_version
 
 min_version("9.0")
@@ -22,6 +23,7 @@ include: "workflow/rules/learn.smk"
 include: "workflow/rules/evaluate.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/realitygap.smk"
+include: "workflow/rules/render.smk"
 
 
 report: "workflow/report/workflow.rst"
@@ -45,6 +47,10 @@ localrules:
     fig11,
     convergence,
     fig12,
+    # the videos too: a cluster's compute nodes seldom have the system's OpenGL libraries
+    render_plan,
+    render_fig11,
+    videos,
 
 
 rule all:

@@ -81,8 +81,9 @@ GOAL = (0.17, 0.63, 0.17, 0.55)  # the goal region, green as in Fig. 8
 START = (0.15, 0.15, 0.15, 0.6)
 STEP_END = (0.1, 0.1, 0.1, 1.0)  # where each step of the plan ends (its recorded pivot)
 GRID = (0.55, 0.55, 0.55, 1.0)
-TRAIL_RADIUS = 0.08  # module sizes: a trail that reads at a whole-scene distance, thinner than a module
+TRAIL_LINES = 150  # a trail is 1/150 of the picture's height wide: it reads at a whole-scene distance
 REPLAY_TOLERANCE = 1e-3  # module sizes; plans store pivots rounded to 1e-4, a replay is exact
+DECOR_GEOMS = 1000  # floor grid lines and discs: a grid of one module size over a scene of 400 module sizes
 LIFT = 0.004  # m above the floor for flat decorations, so they do not flicker into the ground plane
 
 
@@ -92,6 +93,10 @@ def _primitive_rgba(names: list, name: str) -> tuple:
     if name not in names:
         return (0.5, 0.5, 0.5, 1.0)
     return _rgba(PRIMITIVE_COLOURS[names.index(name) % len(PRIMITIVE_COLOURS)])
+
+
+def _rgba8(rgba) -> tuple:
+    return tuple(int(round(255 * c)) for c in rgba)
 
 
 def _rgba(colour: str, alpha: float = 1.0) -> tuple:
@@ -153,11 +158,12 @@ def hold_frames(settings: dict) -> int:
 
 @dataclass
 class Decor:
-    """What is drawn beside the model: trails (polylines), discs and markers, in metres."""
+    """What is drawn beside the model, in metres: on the floor, discs and a grid; over the
+    picture, the trails (polylines) and markers."""
 
-    trails: list = field(default_factory=list)  # (points (n, 2), rgba, or one rgba per segment (n - 1, 4))
-    discs: list = field(default_factory=list)  # (x, y, radius, rgba)
-    dots: list = field(default_factory=list)  # (x, y, rgba)
+    trails: list = field(default_factory=list)  # over the picture: (points (n, 2), rgba or one per segment (n - 1, 4))
+    dots: list = field(default_factory=list)  # over the picture: (x, y, rgba)
+    discs: list = field(default_factory=list)  # on the floor: (x, y, radius, rgba)
     grid: tuple | None = None  # (x0, x1, y0, y1, spacing)
 
 
@@ -186,7 +192,7 @@ def fit_camera(points: np.ndarray, render: dict, aspect: float, fovy: float) -> 
 class View:
     """The offscreen renderer on a copy of the model: broken modules red, the wall grey."""
 
-    def __init__(self, model_path, failure: Failure, width: int, height: int, size: float, max_geom: int):
+    def __init__(self, model_path, failure: Failure, width: int, height: int):
         model = mujoco.MjModel.from_xml_path(str(model_path))
         model.vis.global_.offwidth = max(width, model.vis.global_.offwidth)
         model.vis.global_.offheight = max(height, model.vis.global_.offheight)
@@ -198,9 +204,9 @@ class View:
             model.geom_rgba[model.geom_bodyid == wall] = WALL
         self.model, self.data = model, mujoco.MjData(model)
         self.width, self.height = width, height
-        self.trail, self.dot = TRAIL_RADIUS * size, 0.15 * size  # decoration sizes, m
+        self.trail = max(2.0, height / TRAIL_LINES)  # px
         try:
-            self.renderer = mujoco.Renderer(model, height, width, max_geom=model.ngeom + max_geom)
+            self.renderer = mujoco.Renderer(model, height, width, max_geom=model.ngeom + DECOR_GEOMS)
         except Exception as err:  # no display, no EGL device, no libOSMesa: the GL context fails
             raise GLMissing(f"{GL_HELP} ({os.environ.get('MUJOCO_GL') or 'egl'}: {_cause(err)})") from None
         # the model's only light shines straight down: its shadows hide under the robot, and on a
@@ -223,13 +229,43 @@ class View:
                 _line(scene, (x0, y, LIFT), (x1, y, LIFT), GRID)
         for x, y, radius, rgba in decor.discs:
             _geom(scene, mujoco.mjtGeom.mjGEOM_CYLINDER, (radius, LIFT / 2, 0), (x, y, LIFT / 2), rgba)
-        for x, y, rgba in decor.dots:
-            _geom(scene, mujoco.mjtGeom.mjGEOM_SPHERE, (self.dot,) * 3, (x, y, self.dot), rgba)
+        frame = self.renderer.render()
+        if decor.trails or decor.dots:
+            frame = self._overlay(frame, decor)
+        return frame
+
+    def _overlay(self, frame: np.ndarray, decor: Decor) -> np.ndarray:
+        """Trails and step ends drawn over the picture, projected through the scene's own GL
+        camera: on the floor they would hide under the robot, which covers its pivot's path
+        for as long as it has moved less than its own size (most of a primitive)."""
+        from PIL import Image, ImageDraw
+
+        image = Image.fromarray(frame)
+        draw = ImageDraw.Draw(image, "RGBA")
+        width = int(round(self.trail))
         for points, rgba in decor.trails:
-            colours = np.broadcast_to(np.asarray(rgba, float), (max(len(points) - 1, 0), 4))
-            for a, b, colour in zip(points[:-1], points[1:], colours):
-                _capsule(scene, (*a, LIFT + self.trail), (*b, LIFT + self.trail), self.trail, colour)
-        return self.renderer.render()
+            pixels = self.project(points)
+            colours = np.broadcast_to(np.asarray(rgba, float), (max(len(pixels) - 1, 0), 4))
+            for a, b, colour in zip(pixels[:-1], pixels[1:], colours):
+                draw.line([tuple(a), tuple(b)], fill=_rgba8(colour), width=width)
+        radius = 1.5 * width
+        for x, y, rgba in decor.dots:
+            u, v = self.project(np.array([[x, y]]))[0]
+            draw.ellipse((u - radius, v - radius, u + radius, v + radius), fill=_rgba8(rgba))
+        return np.asarray(image)
+
+    def project(self, xy: np.ndarray) -> np.ndarray:
+        """Pixel coordinates of floor points (n, 2) in metres, as the last drawn scene sees them."""
+        cam = self.renderer.scene.camera[0]
+        forward, up = np.array(cam.forward), np.array(cam.up)
+        right = np.cross(forward, up)
+        rel = np.c_[xy, np.zeros(len(xy))] - np.array(cam.pos)
+        depth = np.maximum(rel @ forward, 1e-9)
+        half_h = (cam.frustum_top - cam.frustum_bottom) / 2
+        half_w = half_h * self.width / self.height
+        x = (rel @ right * cam.frustum_near / depth - cam.frustum_center) / half_w
+        y = (rel @ up * cam.frustum_near / depth - (cam.frustum_top + cam.frustum_bottom) / 2) / half_h
+        return np.c_[(x + 1) / 2 * self.width, (1 - y) / 2 * self.height]
 
     @property
     def fovy(self) -> float:
@@ -249,18 +285,12 @@ def _geom(scene, kind, size, pos, rgba):
                         np.asarray(rgba, np.float32))
 
 
-def _capsule(scene, a, b, radius, rgba):
-    geom = _slot(scene)
-    mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3), np.eye(3).ravel(),
-                        np.asarray(rgba, np.float32))
-    mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, radius, np.asarray(a, float), np.asarray(b, float))
-
-
-def _line(scene, a, b, rgba):
+def _line(scene, a, b, rgba, width: float = 1.0):
+    """A line `width` pixels wide on the floor."""
     geom = _slot(scene)
     mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_LINE, np.zeros(3), np.zeros(3), np.eye(3).ravel(),
                         np.asarray(rgba, np.float32))
-    mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_LINE, 1.0, np.asarray(a, float), np.asarray(b, float))
+    mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_LINE, width, np.asarray(a, float), np.asarray(b, float))
 
 
 def _robot_radius(learner: Learner) -> float:
@@ -394,7 +424,7 @@ def plan_video(plan_json: dict, run: int, model_path, settings: dict, out, gif=N
                   dots=[(s["pivot"][0] * size, s["pivot"][1] * size, STEP_END) for s in steps])
     title = (f"{plan_json['robot']}, broken {plan_json['broken']}, strategy {plan_json['strategy']}, run {run}: "
              + ("reached the goal" if plan["success"] else "no plan reached the goal, the closest branch"))
-    view = View(model_path, failure, render["width"], render["height"], size, len(shown) + len(steps) + 400)
+    view = View(model_path, failure, render["width"], render["height"])
     camera = fit_camera(points, render, render["width"] / render["height"], view.fovy)
 
     def frames():
@@ -467,7 +497,7 @@ def primitives_video(model_path, broken: str, files: dict, settings: dict, out, 
 
     try:
         for key, (_, names, failure) in runs.items():
-            views[key] = View(model_path, failure, width, height, size, played * len(shown) + 400)
+            views[key] = View(model_path, failure, width, height)
         camera = fit_camera(points, render, width / height, views["healthy"].fovy)
         count = write_video(frames(), out, render, gif, html, f"{title}: the primitives of Fig. 11")
     finally:
