@@ -1,3 +1,5 @@
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -42,3 +44,19 @@ def quadropod(smoke_config):
     learner = build_learner(smoke_config, "quadropod")
     yield learner
     learner.sim.close()
+
+
+def snakemake(workdir, *args, overlays=()):
+    """Snakemake on this checkout's workflow in `workdir`, with the smoke config and overlays."""
+    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(workdir),
+           "--configfile", str(ROOT / "config/smoke.yaml"), *map(str, overlays), "--cores", "2", *args]
+    return subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+
+
+@pytest.fixture(scope="session")
+def smoke_study(tmp_path_factory):
+    """The whole smoke study, run once for the workflow's and the videos' tests."""
+    workdir = tmp_path_factory.mktemp("smoke")
+    run = snakemake(workdir)
+    assert run.returncode == 0, run.stderr[-3000:]
+    return workdir

@@ -7,21 +7,7 @@ import mujoco
 import pandas as pd
 import pytest
 
-from conftest import ROOT
-
-
-def snakemake(workdir, *args, overlays=()):
-    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(workdir),
-           "--configfile", str(ROOT / "config/smoke.yaml"), *map(str, overlays), "--cores", "2", *args]
-    return subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
-
-
-@pytest.fixture(scope="module")
-def smoke_study(tmp_path_factory):
-    workdir = tmp_path_factory.mktemp("smoke")
-    run = snakemake(workdir)
-    assert run.returncode == 0, run.stderr[-3000:]
-    return workdir
+from conftest import ROOT, snakemake  # and the smoke_study fixture, shared with test_render.py
 
 
 def test_models_have_one_servo_per_module(smoke_study):

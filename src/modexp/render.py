@@ -21,8 +21,9 @@ from __future__ import annotations
 
 import os
 import sys
+import warnings
 
-GL_HELP = ("rendering needs an OpenGL backend: apt-get install libegl1 libgl1-mesa-dri (MUJOCO_GL=egl, the default)"
+GL_HELP = ("rendering needs an OpenGL backend: apt-get install libegl1 libgl1 libgl1-mesa-dri (MUJOCO_GL=egl, the default)"
            " or libosmesa6 (MUJOCO_GL=osmesa)")
 PYOPENGL = {"egl": "egl", "osmesa": "osmesa"}  # PyOpenGL's platform for each MuJoCo backend
 
@@ -35,20 +36,26 @@ def _cause(err: BaseException) -> str:
     return " ".join(f"{type(err).__name__}: {err}".split())[:160]
 
 
+BACKEND = os.environ.get("MUJOCO_GL", "")  # the backend asked for; _import_mujoco settles it
+
+
 def _import_mujoco():
     """mujoco, imported with a rendering backend; dm_control (the MJCF builder) must not probe
     one again after it, so MUJOCO_GL goes back to "disable" for everything imported later."""
+    global BACKEND
     if "mujoco" in sys.modules:  # imported already (tests, scripts): its backend is chosen
         return sys.modules["mujoco"]
-    backend = os.environ.get("MUJOCO_GL", "").lower().strip()
-    backend = "egl" if backend in ("", "disable", "disabled", "off", "false", "0") else backend
+    backend = BACKEND.lower().strip()
+    BACKEND = backend = "egl" if backend in ("", "disable", "disabled", "off", "false", "0") else backend
     os.environ["MUJOCO_GL"] = backend
     if backend in PYOPENGL:
         os.environ["PYOPENGL_PLATFORM"] = PYOPENGL[backend]
     else:
         os.environ.pop("PYOPENGL_PLATFORM", None)  # glfw, glx: PyOpenGL's own choice
     try:
-        import mujoco
+        with warnings.catch_warnings():  # glfw warns on stderr before it fails: the one line says it all
+            warnings.simplefilter("ignore")
+            import mujoco
     except Exception as err:  # PyOpenGL fails with AttributeError, not ImportError, without the library
         raise GLMissing(f"{GL_HELP} ({backend}: {_cause(err)})") from None
     finally:
@@ -206,9 +213,11 @@ class View:
         self.width, self.height = width, height
         self.trail = max(2.0, height / TRAIL_LINES)  # px
         try:
-            self.renderer = mujoco.Renderer(model, height, width, max_geom=model.ngeom + DECOR_GEOMS)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                self.renderer = mujoco.Renderer(model, height, width, max_geom=model.ngeom + DECOR_GEOMS)
         except Exception as err:  # no display, no EGL device, no libOSMesa: the GL context fails
-            raise GLMissing(f"{GL_HELP} ({os.environ.get('MUJOCO_GL') or 'egl'}: {_cause(err)})") from None
+            raise GLMissing(f"{GL_HELP} ({BACKEND}: {_cause(err)})") from None
         # the model's only light shines straight down: its shadows hide under the robot, and on a
         # software rasteriser they cost four fifths of a frame
         self.renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
