@@ -75,19 +75,20 @@ import numpy as np  # noqa: E402
 
 from . import failure as failures  # noqa: E402
 from .failure import Failure  # noqa: E402
-from .figures import COLOURS, PRIMITIVE_COLOURS  # noqa: E402
+from .figures import PRIMITIVE_COLOURS  # noqa: E402
 from .io import atomic_path  # noqa: E402
 from .model import OBSTACLE_BODY, rotor_name, stator_name  # noqa: E402
 from .primitive import Learner, parameters  # noqa: E402
 from .rrt_mp import replay  # noqa: E402
 from .simulation import STATE, Simulator  # noqa: E402
 
-BROKEN = (0.85, 0.08, 0.08, 1.0)  # broken modules: red, as in Figs 7 and 11
+BROKEN = (0.85, 0.08, 0.08, 1.0)  # broken modules: red, as in Fig. 11
 WALL = (0.42, 0.42, 0.48, 1.0)  # the model's wall is brick red; grey keeps red for the broken modules
 GOAL = (0.17, 0.63, 0.17, 0.55)  # the goal region, green as in Fig. 8
 START = (0.15, 0.15, 0.15, 0.6)
 STEP_END = (0.1, 0.1, 0.1, 1.0)  # where each step of the plan ends (its recorded pivot)
 GRID = (0.55, 0.55, 0.55, 1.0)
+RANDOM = (0.5, 0.5, 0.5, 1.0)  # the trail of a step with random CPG settings
 TRAIL_LINES = 150  # a trail is 1/150 of the picture's height wide: it reads at a whole-scene distance
 REPLAY_TOLERANCE = 1e-3  # module sizes; plans store pivots rounded to 1e-4, a replay is exact
 DECOR_GEOMS = 1000  # floor grid lines and discs: a grid of one module size over a scene of 400 module sizes
@@ -98,7 +99,7 @@ def _primitive_rgba(names: list, name: str) -> tuple:
     """A primitive's colour as in Fig. 11 (its place among the strategy's primitives); random
     CPG settings (an RRT-MP edge with probability p_r) grey."""
     if name not in names:
-        return (0.5, 0.5, 0.5, 1.0)
+        return RANDOM
     return _rgba(PRIMITIVE_COLOURS[names.index(name) % len(PRIMITIVE_COLOURS)])
 
 
@@ -424,9 +425,8 @@ def plan_video(plan_json: dict, run: int, model_path, settings: dict, out, gif=N
     shown = frame_states(len(states), dt, render["fps"])
     pivots = states[:, 1:3]
     points = np.concatenate([_around(pivots, radius, 2 * size), _scene_points(settings)])
-    colour = _rgba(COLOURS.get(plan_json["strategy"], "#444444"))
     names = [p["name"] for p in plan_json["primitives"]]
-    by_step = np.array([_primitive_rgba(names, s["primitive"]) for s in steps] or [colour])
+    by_step = np.array([_primitive_rgba(names, s["primitive"]) for s in steps] or [RANDOM])
     segment = by_step[step_of[shown[1:]]]  # the colour of the trail from each frame to the next
     goal = (scene["goal"]["x"] * size, scene["goal"]["y"] * size, settings["rrt"]["d_goal"] * size, GOAL)
     decor = Decor(discs=[goal, (*start, 0.3 * size, START)], grid=_grid(points, size),

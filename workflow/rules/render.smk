@@ -4,12 +4,9 @@
 # nothing of the study reads them. Where no backend starts, each job fails with one line that
 # says what to install and leaves no output.
 RENDER_CODE = code_hash("render")
-
-
-def render_settings(wildcards):
-    """What a video reads: the model's units, the CPG (the controls), the scene and goal it
-    draws, and the render section."""
-    return settings("module", "cpg", "scene", "render", rrt=("d_goal",))
+# What a video reads: the model's units, the CPG (the controls), the scene and goal it draws, and
+# the render section.
+RENDER_SETTINGS = settings("module", "cpg", "scene", "render", rrt=("d_goal",))
 
 
 rule render_plan:
@@ -25,7 +22,7 @@ rule render_plan:
     wildcard_constraints:
         strategy="r|a|m",
     params:
-        settings=render_settings,
+        settings=RENDER_SETTINGS,
         code=RENDER_CODE,
     log:
         "results/logs/render/plans/{robot}/{strategy}/{broken}.log",
@@ -49,7 +46,7 @@ rule render_fig11:
                     category="Videos", subcategory="Fig. 11 primitives",
                     labels={"robot": "{robot}", "failure set": "{broken}"}),
     params:
-        settings=render_settings,
+        settings=RENDER_SETTINGS,
         code=RENDER_CODE,
     log:
         "results/logs/render/fig11/{robot}/{broken}.log",
