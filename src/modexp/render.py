@@ -204,13 +204,13 @@ class View:
         model = mujoco.MjModel.from_xml_path(str(model_path))
         model.vis.global_.offwidth = max(width, model.vis.global_.offwidth)
         model.vis.global_.offheight = max(height, model.vis.global_.offheight)
-        for joint in failure.joints:
-            for name in (stator_name(joint), rotor_name(joint)):
-                model.geom_rgba[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)] = BROKEN
+        model.vis.quality.shadowsize = 1  # shadows are off (below): no 4096^2 shadow map per context
         wall = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, OBSTACLE_BODY)
         if wall >= 0:
             model.geom_rgba[model.geom_bodyid == wall] = WALL
         self.model, self.data = model, mujoco.MjData(model)
+        self.colours = model.geom_rgba.copy()
+        self.paint(failure)
         self.width, self.height = width, height
         self.trail = max(2.0, height / TRAIL_LINES)  # px
         try:
@@ -222,6 +222,13 @@ class View:
         # the model's only light shines straight down: its shadows hide under the robot, and on a
         # software rasteriser they cost four fifths of a frame
         self.renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+
+    def paint(self, failure: Failure) -> None:
+        """Broken modules red, the others in their own colours (one view serves every pane)."""
+        self.model.geom_rgba[:] = self.colours
+        for joint in failure.joints:
+            for name in (stator_name(joint), rotor_name(joint)):
+                self.model.geom_rgba[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_GEOM, name)] = BROKEN
 
     def close(self):
         self.renderer.close()
@@ -485,7 +492,6 @@ def primitives_video(model_path, broken: str, files: dict, settings: dict, out, 
                      radius, 2 * size)
     grid = _grid(points, size)
     title = f"{robot or Path(model_path).stem}, broken {broken}"
-    views = {}
 
     def pane(key, label, k, j, index):
         states, names, _ = runs[key]
@@ -493,7 +499,8 @@ def primitives_video(model_path, broken: str, files: dict, settings: dict, out, 
         colours = [_rgba(PRIMITIVE_COLOURS[p % len(PRIMITIVE_COLOURS)]) for p in range(len(names))]
         upto = shown[:j + 1] if k < len(names) else shown
         trails = [(states[p, shown, 1:3], colours[p]) for p in range(now)] + [(states[now, upto, 1:3], colours[now])]
-        frame = views[key].draw(states[now, index], camera, Decor(trails=trails, discs=[start], grid=grid))
+        view.paint(runs[key][2])
+        frame = view.draw(states[now, index], camera, Decor(trails=trails, discs=[start], grid=grid))
         head = [title] if key == "healthy" else []
         return _label(frame, head + [label, f"{names[now]}  t = {index * dt:4.2f} s"])
 
@@ -504,14 +511,12 @@ def primitives_video(model_path, broken: str, files: dict, settings: dict, out, 
                 tiles = [pane(key, label, k, min(j, len(shown) - 1), index) for key, label in PANES]
                 yield np.concatenate([np.concatenate(tiles[:2], axis=1), np.concatenate(tiles[2:], axis=1)])
 
+    view = View(model_path, Failure(), width, height)
+    camera = fit_camera(points, render, width / height, view.fovy)
     try:
-        for key, (_, names, failure) in runs.items():
-            views[key] = View(model_path, failure, width, height)
-        camera = fit_camera(points, render, width / height, views["healthy"].fovy)
         count = write_video(frames(), out, render, gif, html, f"{title}: the primitives of Fig. 11")
     finally:
-        for view in views.values():
-            view.close()
+        view.close()
     ends = {key: states[:, -1, 1:3] / size for key, (states, _, _) in runs.items()}
     return {"frames": count, "ends": ends, "primitives": {key: len(names) for key, (_, names, _) in runs.items()}}
 
