@@ -172,11 +172,21 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
     return finish(False, rrt["k_max"])
 
 
-def replay(learner: Learner, steps: list[dict], failure: Failure, start: np.ndarray | None = None) -> np.ndarray:
-    """Run a saved plan from the start, primitive after primitive; returns the final pivot (x, y)."""
+def replay_states(learner: Learner, steps: list[dict], failure: Failure, start: np.ndarray | None = None) -> list:
+    """Run a saved plan from the start, primitive after primitive; returns each step's full
+    physics states (steps + 1, nstate), its start included: what a robot (or a video) replays."""
     state = learner.start if start is None else start
     dt = learner.sim.model.opt.timestep
+    parts = []
     for step in steps:
         outcome = learner.simulate(np.ravel(step["params"])[None], failure, state, steps=int(round(step["tau"] / dt)))
+        parts.append(outcome.states[0])
         state = outcome.end_state[0]
+    return parts
+
+
+def replay(learner: Learner, steps: list[dict], failure: Failure, start: np.ndarray | None = None) -> np.ndarray:
+    """The final pivot (x, y) of a saved plan run from the start, in module sizes."""
+    parts = replay_states(learner, steps, failure, start)
+    state = parts[-1][-1] if parts else (learner.start if start is None else start)
     return state[1:3] / learner.size
