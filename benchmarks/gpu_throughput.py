@@ -26,8 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from modexp import failure
-from modexp.config import load, robot_path
+from modexp.config import load, robot_path, study_sets
 from modexp.failure import Failure
 from modexp.primitive import Learner
 from modexp.robot import load_robot
@@ -49,11 +48,6 @@ def rate(sim, learner, batch: int, steps: int, repeats: int = 1) -> float:
     for _ in range(repeats):
         sim.run(learner.start, controls, Failure())
     return batch * steps * repeats / (time.perf_counter() - t0)
-
-
-def study_sets(config: dict, robot: str) -> list[str]:
-    m = load_robot(robot_path(config, robot)).m
-    return failure.failure_sets(m, config["failures"]["levels"], config["failures"]["sample"], config["seed"])
 
 
 def learning_per_job(config: dict) -> dict[str, int]:

@@ -18,18 +18,11 @@ from pathlib import Path
 
 import pandas as pd
 
-from modexp.config import load
-from modexp.failure import failure_sets
-from modexp.robot import load_robot
+from modexp.config import load, study_sets
 
 ROOT = Path(__file__).resolve().parents[1]
 STAGES = {"adapted": "adapted", "taskbased": "taskbased", "evaluate r": "evaluate/{robot}/r",
           "evaluate a": "evaluate/{robot}/a", "evaluate m": "evaluate/{robot}/m"}
-
-
-def study_sets(config: dict, robot: str) -> list[str]:
-    m = len(load_robot(ROOT / config["robot_dir"] / f"{robot}.yaml").modules)
-    return failure_sets(m, config["failures"]["levels"], config["failures"]["sample"], config["seed"])
 
 
 def per_set_seconds(results: Path, config: dict, robot: str, stage: str) -> float:

@@ -37,6 +37,13 @@ def study_robots(config: dict) -> list[str]:
     return list(dict.fromkeys(list(config["robots"]) + list(config["gallery"])))
 
 
+def study_sets(config: dict, robot: str, m: int | None = None) -> list[str]:
+    """The failure sets of a study robot of `m` modules (default: read its robot file): every
+    combination per level, or the config's seeded sample."""
+    m = len(load_robot(robot_path(config, robot)).modules) if m is None else m
+    return failure.failure_sets(m, config["failures"]["levels"], config["failures"]["sample"], config["seed"])
+
+
 @functools.lru_cache(maxsize=None)
 def _schema(path: str) -> dict:
     return yaml.safe_load(Path(path).read_text())

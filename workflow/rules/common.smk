@@ -4,8 +4,7 @@ import sys
 
 from snakemake.utils import validate
 
-from modexp import failure
-from modexp.config import SCHEMA, ConfigError, check, robot_path, schema_problem, study_robots
+from modexp.config import SCHEMA, ConfigError, check, robot_path, schema_problem, study_robots, study_sets
 from modexp.provenance import code_hash
 
 if problem := schema_problem(config, os.path.join(workflow.basedir, SCHEMA)):
@@ -42,14 +41,8 @@ def settings(*sections, **parts):
     return json.dumps(chosen, sort_keys=True)
 
 
-def study_sets(robot):
-    """The failure sets of a study robot: every combination per level, or the config's seeded
-    sample. The figures' example sets are built on demand and stay out of the tables."""
-    m = ROBOTS[robot].m
-    return failure.failure_sets(m, config["failures"]["levels"], config["failures"]["sample"], config["seed"])
-
-
-SETS = {robot: study_sets(robot) for robot in STUDY}
+# The figures' example sets are built on demand and stay out of the tables.
+SETS = {robot: study_sets(config, robot, ROBOTS[robot].m) for robot in STUDY}
 # Fig. 8 examples and Fig. 11 rows follow the failure study (modexp.config.study_robots).
 FIG11 = {robot: broken for robot, broken in config["figures"]["fig11"].items() if robot in STUDY}
 EXAMPLES = [(robot, broken) for robot, sets in config["rrt"]["examples"].items() if robot in STUDY for broken in sets]
