@@ -58,7 +58,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--robots", nargs="*", default=["lizard", "quadropod"])
     ap.add_argument("--shard", type=int, default=10, help="failure sets per shard (level-2 sets)")
-    ap.add_argument("--iterations", type=int, default=3, help="PSO iterations measured")
+    ap.add_argument("--iterations", type=int, default=10, help="PSO iterations measured")
     ap.add_argument("--runs", type=int, default=4, help="RRT-MP runs per failure set")
     ap.add_argument("--k-max", type=int, default=40, help="RRT-MP iterations at most")
     ap.add_argument("--threads", type=int, default=2)
