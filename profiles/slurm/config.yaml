@@ -13,7 +13,7 @@ __definitions__:
   - import os
 
 executor: slurm
-jobs: 200                       # SLURM jobs queued at once (the full study has 3,000)
+jobs: 200                       # SLURM jobs queued at once (the full study has 318 with shards of 10, 3,018 with shard: 1)
 latency-wait: 60                # shared file systems can be slow to show outputs
 rerun-incomplete: true
 retries: 1                      # a preempted or failed job is tried once more
