@@ -16,41 +16,19 @@ from __future__ import annotations
 
 import argparse
 import json
-import time
 from pathlib import Path
 
-import mujoco
 import numpy as np
-from mujoco import rollout
+from bare_rollout import bare_rollouts
 
 from modexp.config import load, merge, robot_path
 from modexp.evaluation import evaluate
 from modexp.failure import Failure
 from modexp.primitive import Learner, learn_predefined, parameters, seed_for
 from modexp.robot import load_robot
-from modexp.simulation import CONTROL
 
 ROOT = Path(__file__).resolve().parents[1]
 CONES = ("elliptic", "pyramidal")
-
-
-def speeds(learners: dict, threads: int, repeats: int) -> dict:
-    """Physics steps/s of one bare rollout call per cone, the calls interleaved."""
-    any_learner = next(iter(learners.values()))
-    lo, hi = any_learner.bounds()
-    x = np.random.default_rng(0).uniform(lo, hi, size=(80, lo.size))
-    controls = np.concatenate([any_learner.controls(x), np.zeros((80, any_learner.nstep, any_learner.sim.model.neq))],
-                              axis=2)
-    states = np.repeat(any_learner.start[None], 80, axis=0)
-    times = {cone: [] for cone in learners}
-    with rollout.Rollout(nthread=threads if threads > 1 else 0) as pool:
-        for _ in range(repeats + 1):  # the first round warms up
-            for cone, learner in learners.items():
-                datas = [mujoco.MjData(learner.sim.model) for _ in range(threads)]
-                t0 = time.perf_counter()
-                pool.rollout(learner.sim.model, datas, states, controls, control_spec=CONTROL)
-                times[cone].append(time.perf_counter() - t0)
-    return {cone: 80 * any_learner.nstep / np.median(t[1:]) for cone, t in times.items()}
 
 
 def main() -> None:
@@ -67,7 +45,8 @@ def main() -> None:
         body = load_robot(robot_path(config, robot))
         learners = {cone: Learner.build(body, merge(config, {"physics": {"cone": cone}}), args.threads)
                     for cone in CONES}
-        rate = speeds(learners, args.threads, args.repeats)
+        rate, _ = bare_rollouts(learners['elliptic'], {cone: lr.sim.model for cone, lr in learners.items()},
+                                args.threads, args.repeats)
         learned, trials = {}, {}
         for cone, learner in learners.items():
             learned[cone] = learn_predefined(learner, healthy, seed_for(config["seed"], robot, healthy.name, "predefined"))

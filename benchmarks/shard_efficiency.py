@@ -17,7 +17,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from mujoco import rollout
+from bare_rollout import bare_rollouts
 
 from modexp import cpg, lockstep
 from modexp.config import load, merge, robot_path
@@ -25,23 +25,8 @@ from modexp.failure import failure_sets, parse
 from modexp.primitive import Learner, predefined_job, seed_for
 from modexp.robot import load_robot
 from modexp.rrt_mp import grow
-from modexp.simulation import CONTROL
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def bare(learner: Learner, threads: int, repeats: int) -> float:
-    lo, hi = learner.bounds()
-    x = np.random.default_rng(0).uniform(lo, hi, size=(80, lo.size))
-    controls = np.concatenate([learner.controls(x), np.zeros((80, learner.nstep, learner.sim.model.neq))], axis=2)
-    states = np.repeat(learner.start[None], 80, axis=0)
-    with rollout.Rollout(nthread=threads if threads > 1 else 0) as pool:
-        times = []
-        for _ in range(repeats + 1):
-            t0 = time.perf_counter()
-            pool.rollout(learner.sim.model, learner.sim.datas, states, controls, control_spec=CONTROL)
-            times.append(time.perf_counter() - t0)
-    return 80 * learner.nstep / np.median(times[1:])
 
 
 def timed(fn, *args) -> tuple[object, float]:
@@ -74,7 +59,7 @@ def main() -> None:
             learner = Learner.build(body, merge(config, {"physics": {"cone": cone}}), args.threads)
             sets = [parse(name, learner.m) for name in failure_sets(learner.m, [2], args.shard, config["seed"])]
             nstep = learner.nstep
-            rate["bare", cone] = bare(learner, args.threads, args.repeats)
+            rate["bare", cone] = bare_rollouts(learner, {cone: learner.sim.model}, args.threads, args.repeats)[0][cone]
             swarms = [predefined_job(learner, f, seed_for(config["seed"], robot, f.name, "adapted")) for f in sets]
             results, wall = timed(lockstep.run, learner, swarms)
             rate["pso", cone] = sum(r["simulations"] for r in results) * nstep / wall

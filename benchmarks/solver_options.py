@@ -9,18 +9,16 @@ how far the variant moves the end points against it (median and 90th percentile,
 from __future__ import annotations
 
 import argparse
-import time
 from pathlib import Path
 
 import mujoco
 import numpy as np
-from mujoco import rollout
+from bare_rollout import bare_rollouts
 
 from modexp.config import load, merge, robot_path
 from modexp.model import build_mjcf
 from modexp.primitive import Learner
 from modexp.robot import load_robot
-from modexp.simulation import CONTROL
 
 ROOT = Path(__file__).resolve().parents[1]
 VARIANTS = {  # MJCF <option> attributes on top of the config's physics
@@ -54,25 +52,12 @@ def main() -> None:
     for name in args.robots:
         robot = load_robot(robot_path(config, name))
         learner = Learner.build(robot, config)
-        lo, hi = learner.bounds()
-        x = np.random.default_rng(0).uniform(lo, hi, size=(80, lo.size))
-        controls = np.concatenate([learner.controls(x), np.zeros((80, learner.nstep, learner.sim.model.neq))], axis=2)
-        states = np.repeat(learner.start[None], 80, axis=0)
         models = {label: variant_model(robot, config, options) for label, options in VARIANTS.items()}
-        times, ends = {label: [] for label in models}, {}
-        with rollout.Rollout(nthread=args.threads if args.threads > 1 else 0) as pool:
-            for _ in range(args.repeats):
-                for label, model in models.items():
-                    datas = [mujoco.MjData(model) for _ in range(args.threads)]
-                    t0 = time.perf_counter()
-                    state, _ = pool.rollout(model, datas, states, controls, control_spec=CONTROL)
-                    times[label].append(time.perf_counter() - t0)
-                    ends[label] = state[:, -1, 1:3] / learner.size
-        base = np.median(times["elliptic"])
+        rate, ends = bare_rollouts(learner, models, args.threads, args.repeats)
         for label in models:
-            gap = np.linalg.norm(ends[label] - ends["elliptic"], axis=1)
-            print(f"{name:10s} {label:26s} {80 * learner.nstep / np.median(times[label]):8,.0f} steps/s"
-                  f"  x{base / np.median(times[label]):.2f}  end points moved: median {np.median(gap):.3f},"
+            gap = np.linalg.norm(ends[label][:, 1:3] - ends["elliptic"][:, 1:3], axis=1) / learner.size
+            print(f"{name:10s} {label:26s} {rate[label]:8,.0f} steps/s"
+                  f"  x{rate[label] / rate['elliptic']:.2f}  end points moved: median {np.median(gap):.3f},"
                   f" 90 % {np.quantile(gap, 0.9):.3f}")
         learner.sim.close()
 

@@ -26,7 +26,7 @@ show-failed-logs: true
 slurm-status-command: squeue
 
 default-resources:
-  runtime: 60                   # minutes; a shard of 10 failure sets (config `shard`) takes 5-10 on 2 CPUs
+  runtime: 60                   # minutes; a shard of 10 failure sets (config `shard`) takes 1.5-5 on 2 CPUs
   mem_mb: 1000
   # MODEXP_SLURM_PARTITION unset: the plugin takes the partition sinfo marks as the default (*).
   # repr: Snakemake reads a resource value as Python, and a partition may be called `all`.

@@ -121,11 +121,6 @@ def replay_plan(learner: Learner, steps: list[dict], failure: Failure):
     return states, step, states[-1, 1:3] / learner.size
 
 
-def run_primitives(learner: Learner, x: np.ndarray, failure: Failure) -> np.ndarray:
-    """Each primitive once from the start, as the execute stage runs them: (K, steps + 1, nstate)."""
-    return learner.simulate(x, failure).states
-
-
 def frame_states(nstates: int, dt: float, fps: float) -> np.ndarray:
     """The state shown at each frame: frames every 1/fps s of simulated time, the first at the
     start, the last at or before the end."""
@@ -456,7 +451,7 @@ def primitives_video(model_path, broken: str, files: dict, settings: dict, out, 
         for key, _ in PANES:
             primitives = files["healthy" if key == "r" else key]
             failure = Failure() if key == "healthy" else broken_set
-            runs[key] = (run_primitives(learner, parameters(primitives, learner.m), failure),
+            runs[key] = (learner.simulate(parameters(primitives, learner.m), failure).states,  # as execute runs them
                          [p["name"] for p in primitives["primitives"]], failure)
         radius = _robot_radius(learner)
         start = (*learner.start[1:3], 0.3 * size, START)

@@ -147,8 +147,9 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
             for row, j in enumerate(todo):
                 path = outcome.pivot[row, :, :2] / size
                 arrived = arrival(path)
-                # the robot stops where it enters the goal region: the state at that step
-                end = outcome.end_state[row] if arrived is None else outcome.states[row, arrived].copy()
+                # the robot stops where it enters the goal region: the state at that step (a copy,
+                # so the tree does not keep the batch's trajectories alive)
+                end = outcome.states[row, arrived or nstep].copy()
                 results[j] = (end, path[-1], bool(outcome.feasible[row]), arrived)
                 if edges[j][0] >= 0 and rrt["cache"]:
                     cache[(near, edges[j][0])] = results[j]

@@ -32,7 +32,8 @@ REASONS = {FEASIBLE: "feasible", TURNED_OVER: "turned over", TOUCHED_OBSTACLE: "
 class Outcome:
     """What the costs and the planner need from a batch of rollouts."""
 
-    end_state: np.ndarray  # (batch, nstate) full physics state at the end of the controls
+    end_state: np.ndarray  # (batch, nstate) full physics state at the end: a copy of states[:, -1], so
+    #   whoever keeps an end state (a tree node) does not keep the whole trajectory alive
     pivot: np.ndarray  # (batch, steps + 1, 3) pivot position, start included
     heading: np.ndarray  # (batch,) pivot yaw at the end, rad
     joints: np.ndarray  # (batch, steps + 1, m) joint angles in module order, rad

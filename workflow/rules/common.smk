@@ -49,18 +49,29 @@ EXAMPLES = [(robot, broken) for robot, sets in config["rrt"]["examples"].items()
 
 
 def shard_jobs():
-    """(name suffix, robot, failure sets) of each job of a per-set stage: the study's sets
-    of each robot in shards of `shard` sets, learned or evaluated in lockstep in one job; then
-    the one-set job pattern for any set outside them (a figure's example set, a file asked
-    for by hand), which makes every job when the shard size is 1."""
+    """(name suffix, log name, robot, failure sets) of each job of a per-set stage: the
+    study's sets of each robot in shards of `shard` sets, learned or evaluated in lockstep in
+    one job; then the one-set job pattern for any set outside them (a figure's example set, a
+    file asked for by hand), which makes every job when the shard size is 1."""
     size = config["shard"]
     jobs = [] if size == 1 else [
-        (f"_{robot}_{k // size}", robot, SETS[robot][k:k + size]) for robot in STUDY for k in range(0, len(SETS[robot]), size)]
-    return jobs + [("", "{robot}", ["{broken}"])]
+        (f"_{robot}_{k // size}", f"shard{k // size}", robot, SETS[robot][k:k + size])
+        for robot in STUDY for k in range(0, len(SETS[robot]), size)]
+    return jobs + [("", "{broken}", "{robot}", ["{broken}"])]
+
+
+# A job's robot, strategy and failure sets, read from its output paths
+# (results/{kind}/{robot}/[{strategy}/]{broken}.{ext}): params derived from the output do not
+# trigger reruns, so a new shard size reruns nothing whose outputs exist.
+def job_robot(wildcards, output):
+    return output[0].split("/")[2]
+
+
+def job_strategy(wildcards, output):
+    return output[0].split("/")[3]
 
 
 def shard_sets(wildcards, output):
-    """The failure sets a job writes, from its output files ({broken}.json or .csv)."""
     return " ".join(os.path.splitext(os.path.basename(f))[0] for f in output)
 
 

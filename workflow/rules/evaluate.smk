@@ -9,10 +9,8 @@ RUN_PARTS = {"primitives": ("virtual_goal",), "rrt": tuple(k for k in config["rr
 
 # One job per strategy and shard of failure sets (common.smk, shard_jobs): the shard's
 # rrt.runs x sets RRT-MP trees grow in lockstep, one batch of rollouts per iteration.
-for suffix, robot, shard in shard_jobs():
+for suffix, label, robot, shard in shard_jobs():
     for strategy in ("r", "a", "m") if suffix else ("{strategy}",):
-        label = f"shard{suffix.rsplit('_', 1)[-1]}" if suffix else "{broken}"
-
         rule:
             name:
                 f"evaluate_{strategy}{suffix}" if suffix else "evaluate"
@@ -28,8 +26,8 @@ for suffix, robot, shard in shard_jobs():
             params:
                 settings=lambda wildcards: settings(*RUN_SETTINGS, **RUN_PARTS),
                 code=RUN_CODE,
-                robot=lambda wildcards, output: output[0].split("/")[2],
-                strategy=lambda wildcards, output: output[0].split("/")[3],
+                robot=job_robot,
+                strategy=job_strategy,
                 sets=lambda wildcards, output: shard_sets(wildcards, output.trials),
             threads: config["threads"]
             log:

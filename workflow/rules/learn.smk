@@ -25,8 +25,7 @@ rule predefined:
 
 # adapted and taskbased: one job per shard of failure sets (common.smk, shard_jobs), all swarms
 # of all its sets advancing together, one batch of rollouts per PSO iteration.
-for suffix, robot, shard in shard_jobs():
-    label = f"shard{suffix.rsplit('_', 1)[-1]}" if suffix else "{broken}"
+for suffix, label, robot, shard in shard_jobs():
 
     rule:
         name:
@@ -39,7 +38,7 @@ for suffix, robot, shard in shard_jobs():
         params:
             settings=lambda wildcards: settings(*LEARN_SETTINGS, **BACKEND, **PREDEFINED),
             code=LEARN_CODE,
-            robot=lambda wildcards, output: output[0].split("/")[2],
+            robot=job_robot,
             sets=shard_sets,
         threads: config["threads"]
         log:
@@ -60,7 +59,7 @@ for suffix, robot, shard in shard_jobs():
         params:
             settings=lambda wildcards: settings(*LEARN_SETTINGS, **BACKEND, **TASKBASED),
             code=LEARN_CODE,
-            robot=lambda wildcards, output: output[0].split("/")[2],
+            robot=job_robot,
             sets=shard_sets,
         threads: config["threads"]
         log:
