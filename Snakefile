@@ -44,6 +44,7 @@ localrules:
     fig08,
     fig09,
     fig10,
+    fig10_budget,
     fig11,
     convergence,
     fig12,

@@ -77,6 +77,7 @@ scene:
 # a sixth of q_rand fell behind the start and grew the tree away from the goal.
 rrt:
   k_max: 150                    # paper
+  k_extended: null              # a run that misses the goal by k_max goes on up to here (null: 2 x k_max), for the s-ratio at every budget (budget.csv); k_max's results stay as they are
   d_goal: 1.0                   # paper: 1 module size
   runs: 20                      # paper
   p_random: 0.1                 # p_r; calibrated (0.05-0.5 tried): random CPG settings make short, varied steps, more of them waste iterations

@@ -1,20 +1,24 @@
-"""Calibrate the scene and planner: the healthy robots' s-ratio with strategy r for a variant.
+"""Calibrate the scene and planner: a strategy's s-ratios on chosen failure sets for a variant.
 
-The study's calibration target (issue 4, the paper's Fig. 10 at zero failures) is that the
-healthy Lizard and Quadropod reach the goal in 20 of 20 runs with their predefined primitives.
-This runs exactly the evaluate stage for that case, with already learned primitives
-(results/primitives/{robot}/predefined.json by default) and a config variant given as JSON, so a
-variant takes a minute instead of a relearning. The wall is out of the primitives' reach during
-learning, so moving it or the goal leaves the learned primitives as they are.
+The scene's free constants (goal, wall, q_rand bounds, goal_bias, p_random) are calibrated on
+the paper's baseline findings only (docs/REPRODUCTION.md, "Scene calibration"): healthy robots
+with strategy r reach the goal in (nearly) every run, and with strategy a "almost all" of the
+Lizard's level-1 sets reach s-ratio 100 %. This runs exactly the evaluate stage for those cases
+with already learned primitives (results/primitives/{robot}/predefined.json for r,
+adapted/{broken}.json for a, taskbased/{broken}.json for m) and a config variant given as JSON,
+so a variant takes minutes instead of a relearning. The wall is out of the primitives' reach
+during learning, so moving it or the goal leaves the learned primitives as they are.
 
-    .venv/bin/python scripts/calibrate_scene.py lizard quadropod \\
-        --set '{"scene": {"obstacles": [{"x": 10, "y": 0, "length": 1, "width": 6, "height": 2}]}}' \\
-        --seed 11 --runs 100
+    .venv/bin/python scripts/calibrate_scene.py lizard quadropod --seed 11 --runs 100
+    .venv/bin/python scripts/calibrate_scene.py lizard --strategy a --levels 1 \\
+        --primitives /path/to/results/primitives --set '{"scene": {"goal": {"x": 14, "y": 0}}}'
 
 --seed other than the study's estimates the per-run success rate on fresh runs, not just on
 the 20 the study will draw. A variant may change only the planner (rrt, scene, seed): anything
 else would need the primitives learned anew, which is the workflow's job. --configfile must name
 the overlays the primitives were learned with (e.g. quick.yaml; smoke.yaml learns other ones).
+Each run goes on past K_max up to rrt.k_extended, so a variant also shows the s-ratio it would
+have at twice the budget.
 """
 
 from __future__ import annotations
@@ -28,27 +32,64 @@ from pathlib import Path
 from joblib import Parallel, delayed
 from snakemake.exceptions import WorkflowError
 
+from modexp import failure as failures
 from modexp.config import ConfigError, load, robot_path
-from modexp.evaluation import evaluate
-from modexp.failure import Failure
+from modexp.evaluation import STRATEGIES, evaluate
 from modexp.io import InputError, read_json
 from modexp.primitive import Learner
 from modexp.robot import load_robot
+from modexp.rrt_mp import k_extended
 
 ROOT = Path(__file__).resolve().parents[1]
 PLANNER = ("rrt", "scene", "seed")  # what a variant may change without relearning the primitives
+KIND = {"r": "predefined", "a": "adapted", "m": "taskbased"}
 
 
-def healthy_runs(config: dict, robot: str, primitives: dict):
-    """The evaluate stage's trial table for the healthy robot with strategy r, and the mean
+def primitives_path(folder: Path, robot: str, strategy: str, broken: str) -> Path:
+    """Where the workflow keeps a strategy's primitives (as in workflow/rules/common.smk)."""
+    if strategy == "r":
+        return folder / robot / "predefined.json"
+    return folder / robot / KIND[strategy] / f"{broken}.json"
+
+
+def read_primitives(folder: Path, robot: str, strategy: str, broken: str) -> dict:
+    path = primitives_path(folder, robot, strategy, broken)
+    made = read_json(path, "primitives")
+    wanted = "none" if strategy == "r" else broken
+    if made.get("robot") != robot or made.get("kind") != KIND[strategy] or made.get("failure") != wanted:
+        raise ConfigError(f"{path}: holds no {KIND[strategy]} primitives of {robot} for failure set {wanted}")
+    return made
+
+
+def runs(config: dict, robot: str, strategy: str, sets: list[tuple], threads: int):
+    """The evaluate stage's trial tables of each (failure, primitives) set, and the mean
     planning time of a run (s)."""
-    learner = Learner.build(load_robot(robot_path(config, robot)), config)
+    learner = Learner.build(load_robot(robot_path(config, robot)), config, threads)
     try:
         t0 = time.perf_counter()
-        trials = evaluate(learner, robot, "r", [(Failure(), primitives)])[0][0]
-        return trials, (time.perf_counter() - t0) / len(trials)
+        tables = [table for table, _, _ in evaluate(learner, robot, strategy, sets)]
+        return tables, (time.perf_counter() - t0) / sum(len(t) for t in tables)
     finally:
         learner.sim.close()
+
+
+def report(robot: str, tables, seconds: float, rrt: dict) -> str:
+    """One line per robot, and one per failure set when there are several."""
+    k_max, k_ext = rrt["k_max"], k_extended(rrt)
+    lines = []
+    for t in tables:
+        reached = t.reached_at.dropna()
+        lines.append(f"  {t.broken.iloc[0]:10s} s-ratio {100 * t.success.mean():5.1f} %"
+                     f" ({t.success.sum()}/{len(t)}), at k = {k_ext}: {100 * len(reached) / len(t):5.1f} %,"
+                     f" median iterations to the goal {reached.median() if len(reached) else float('nan'):.0f}")
+    total = sum(t.success.sum() for t in tables)
+    count = sum(len(t) for t in tables)
+    full = sum(bool(t.success.all()) for t in tables)
+    missed = [round(d, 2) for t in tables for d in t.loc[~t.success, "distance"]]
+    head = (f"{robot:10s} {total}/{count} reached by K_max = {k_max}; sets at s-ratio 100 %: {full}/{len(tables)};"
+            f"  iterations {sum(t.iterations.sum() for t in tables) / count:.1f}  planning {seconds:.2f} s/run"
+            f"  missed by {missed[:12]}{' ...' if len(missed) > 12 else ''}")
+    return "\n".join([head] + (lines if len(tables) > 1 else []))
 
 
 def main(argv=None) -> int:
@@ -57,8 +98,13 @@ def main(argv=None) -> int:
     p.add_argument("--configfile", action="append", default=[], help="overlay in config/, e.g. quick.yaml")
     p.add_argument("--set", default="{}", help="config variant as JSON, merged last")
     p.add_argument("--seed", type=int, help="study seed (default: the config's)")
-    p.add_argument("--runs", type=int, help="planner runs per robot (default: rrt.runs)")
-    p.add_argument("--primitives", default="results/primitives", help="folder of {robot}/predefined.json")
+    p.add_argument("--runs", type=int, help="planner runs per robot and set (default: rrt.runs)")
+    p.add_argument("--strategy", choices=STRATEGIES, default="r", help="r (default), a or m")
+    p.add_argument("--sets", nargs="+", default=[], help="failure sets, e.g. none 3 2-6 (default: none)")
+    p.add_argument("--levels", nargs="+", type=int, default=[], help="every failure set of these levels")
+    p.add_argument("--threads", type=int, default=2, help="rollout threads in all (default 2)")
+    p.add_argument("--primitives", default="results/primitives",
+                   help="folder of the learned {robot}/predefined.json, adapted/ and taskbased/")
     args = p.parse_args(argv)
     try:
         variant = json.loads(args.set)
@@ -72,19 +118,21 @@ def main(argv=None) -> int:
         if args.runs is not None:
             variant["rrt"] = dict(variant.get("rrt") or {}, runs=args.runs)
         config = load(ROOT, *args.configfile, variant)
-        primitives = {robot: read_json(ROOT / args.primitives / robot / "predefined.json", "primitives")
-                      for robot in args.robots}
-        for robot, made in primitives.items():
-            if made.get("robot") != robot or made.get("kind") != "predefined" or made.get("failure") != "none":
-                raise ConfigError(f"{robot}: {args.primitives}/{robot}/predefined.json holds no healthy predefined primitives of {robot}")
-    except (json.JSONDecodeError, ConfigError, InputError, WorkflowError, OSError, TypeError) as err:
+        folder = ROOT / args.primitives
+        jobs = {}
+        for robot in args.robots:
+            m = len(load_robot(robot_path(config, robot)).modules)
+            names = list(args.sets) + failures.failure_sets(m, args.levels) if args.sets or args.levels else ["none"]
+            sets = [failures.parse(name, m) for name in dict.fromkeys(names)]
+            jobs[robot] = [(f, read_primitives(folder, robot, args.strategy, f.name)) for f in sets]
+    except (json.JSONDecodeError, ConfigError, InputError, WorkflowError, OSError, TypeError, ValueError) as err:
         sys.exit("calibrate_scene: " + " ".join(str(err).splitlines()[:2]))
-    tables = Parallel(n_jobs=len(primitives))(delayed(healthy_runs)(config, r, p) for r, p in primitives.items())
-    print(f"variant {json.dumps(variant)}")
-    for robot, (t, seconds) in zip(primitives, tables):
-        missed = t.loc[~t.success, "distance"].round(2).tolist()
-        print(f"{robot:10s} {t.success.sum()}/{len(t)} reached  iterations {t.iterations.mean():.1f}"
-              f"  planning {seconds:.2f} s/run  missed by {missed}")
+    threads = max(1, args.threads // len(jobs))
+    results = Parallel(n_jobs=len(jobs))(delayed(runs)(config, robot, args.strategy, sets, threads)
+                                         for robot, sets in jobs.items())
+    print(f"variant {json.dumps(variant)}, strategy {args.strategy}")
+    for robot, (tables, seconds) in zip(jobs, results):
+        print(report(robot, tables, seconds, config["rrt"]))
     return 0
 
 

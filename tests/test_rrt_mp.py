@@ -129,3 +129,44 @@ def test_trees_grown_in_lockstep_give_the_plans_of_one_tree_at_a_time(quadropod,
             (shared.success, shared.iterations, shared.simulations, shared.cache_hits)
         assert one.plan_nodes == shared.plan_nodes and one.tree.parent == shared.tree.parent
         assert np.array_equal(np.array(one.tree.pivots), np.array(shared.tree.pivots))
+
+
+def _at_k_max(result):
+    """What a run reports at K_max: everything but reached_at and the extension's cost."""
+    return (result.success, result.iterations, result.goal_node, result.distance, result.simulations,
+            result.cache_hits, result.plan_nodes, result.tree.to_json(), len(result.tree.states))
+
+
+def test_the_extension_past_k_max_leaves_every_run_as_it_was_at_k_max(quadropod, near_goal):
+    """Runs that reach the goal by K_max and runs that miss it give the same results at K_max
+    with and without the extension; the missed ones record where they got there later."""
+    k_max = 30
+    seen = {"reached": 0, "reached later": 0}
+    for seed in range(8):
+        runs = {}
+        for k_extended in (k_max, 60):
+            s = settings_with(quadropod, k_max=k_max, k_extended=k_extended, p_random=0.3, goal_bias=0.3)
+            s["scene"] = near_goal["scene"]
+            runs[k_extended] = plan(quadropod, primitives(quadropod), Failure(), np.random.default_rng(seed), s)
+        plain, extended = runs[k_max], runs[60]
+        assert _at_k_max(plain) == _at_k_max(extended)
+        assert plain.extension_simulations == 0
+        if plain.success:
+            seen["reached"] += 1
+            assert plain.reached_at == extended.reached_at == plain.iterations <= k_max
+            assert extended.extension_simulations == 0
+        else:
+            assert plain.reached_at is None and plain.iterations == k_max
+            if extended.reached_at is not None:
+                seen["reached later"] += 1
+                assert k_max < extended.reached_at <= 60 and extended.extension_simulations > 0
+    assert seen["reached"] and seen["reached later"]  # both kinds of run were checked
+
+
+def test_k_extended_below_k_max_is_refused_in_one_line():
+    from modexp.config import ConfigError
+
+    from conftest import load_config
+
+    with pytest.raises(ConfigError, match="rrt.k_extended: 5 is below rrt.k_max 150"):
+        load_config({"rrt": {"k_extended": 5}})

@@ -59,3 +59,17 @@ def test_speeds_count_infeasible_primitives_as_zero():
         {"name": "task2", "displacement": 9.0, "feasible": False}]}]
     speed = sratio.speeds(details)
     assert speed["speed"].tolist() == [2.5, 0.0] and speed["level"].tolist() == [2, 2]
+
+
+def test_budget_counts_the_runs_that_reached_the_goal_by_each_k():
+    trials = pd.DataFrame({
+        "robot": "lizard", "strategy": "m", "broken": "3", "level": 1, "run": range(4),
+        "success": [True, True, False, False], "iterations": [30, 140, 150, 150],
+        "reached_at": pd.array([30, 140, 260, None], dtype="Int64")})
+    table = sratio.budget(trials, 150, 300)
+    assert sratio.budgets(150, 300) == [25, 50, 75, 100, 125, 150, 175, 200, 225, 250, 275, 300]
+    by_k = table.set_index("k")["sratio"]
+    assert by_k[25] == 0 and by_k[50] == 25 and by_k[150] == 50 and by_k[250] == 50 and by_k[275] == 75
+    assert by_k[150] == sratio.sratio(trials)["sratio"].iloc[0]  # the paper's s-ratio at K_max
+    shares = sratio.budget_share(pd.concat([table, table.assign(broken="4", sratio=100.0)]))
+    assert shares.set_index("k").loc[150, "percent"] == 50 and shares.set_index("k").loc[25, "sets"] == 2

@@ -46,8 +46,25 @@ def test_calibration_script_runs_what_the_evaluate_stage_ran(smoke_study):
     assert run.returncode == 0, run.stderr[-3000:]
     trials = pd.read_csv(smoke_study / "results/trials/quadropod/r/none.csv")
     line = run.stdout.splitlines()[-1]
-    assert f"{trials.success.sum()}/{len(trials)} reached  iterations {trials.iterations.mean():.1f}" in line
+    assert f"{trials.success.sum()}/{len(trials)} reached by K_max = 8;" in line
+    assert f"iterations {trials.iterations.mean():.1f}" in line
     assert f"missed by {trials.distance[~trials.success].round(2).tolist()}" in line  # the runs' own end points
+
+
+def test_calibration_script_evaluates_a_strategy_on_chosen_failure_sets(smoke_study):
+    """Strategy a on the study's level-1 set, and the healthy set: the study's own runs, set by set."""
+    broken = next(p.stem for p in (smoke_study / "results/trials/lizard/a").glob("*.csv") if p.stem != "none")
+    run = subprocess.run([sys.executable, str(ROOT / "scripts/calibrate_scene.py"), "lizard", "--configfile",
+                          "smoke.yaml", "--primitives", str(smoke_study / "results/primitives"), "--strategy", "a",
+                          "--sets", "none", broken], capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 0, run.stderr[-3000:]
+    lines = run.stdout.splitlines()
+    assert "strategy a" in lines[0]
+    for name, line in zip(("none", broken), lines[2:]):
+        trials = pd.read_csv(smoke_study / f"results/trials/lizard/a/{name}.csv")
+        reached = trials.reached_at.notna().mean()
+        assert line.split()[0] == name
+        assert f"s-ratio {100 * trials.success.mean():5.1f} %" in line and f"{100 * reached:5.1f} %" in line
 
 
 @pytest.mark.parametrize("args,message", [
@@ -57,6 +74,7 @@ def test_calibration_script_runs_what_the_evaluate_stage_ran(smoke_study):
     (["--set", '{"pso": {"particles": 3}}'], "['pso']"),
     (["--configfile", "nonesuch.yaml"], "nonesuch.yaml"),
     (["--primitives", "nowhere"], "nowhere"),
+    (["--sets", "99"], "failure set '99'"),
 ])
 def test_calibration_script_refuses_bad_input_in_one_line(args, message):
     run = subprocess.run([sys.executable, str(ROOT / "scripts/calibrate_scene.py"), "quadropod", *args],
@@ -172,3 +190,33 @@ def test_a_killed_run_leaves_a_lock_that_the_makefile_step_removes(tmp_path):
     run = subprocess.run(unlock, capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 0 and "removed the stale Snakemake lock" in run.stderr
     assert subprocess.run(cmd + target, capture_output=True, text=True, cwd=ROOT).returncode == 0
+
+
+def test_the_budget_extension_changes_nothing_defined_at_k_max(smoke_study, tmp_path):
+    """With the goal near enough that some runs reach it by K_max and some only later, the
+    study with the extension (k_extended: 2 x K_max) and without it (k_extended: K_max) has the
+    same s-ratio tables, plans and trees; only reached_at tells them apart."""
+    import shutil
+
+    tables = {}
+    for k_extended in (16, 8):
+        workdir = tmp_path / f"k{k_extended}"
+        shutil.copytree(smoke_study / "results", workdir / "results",
+                        ignore=shutil.ignore_patterns("trials", "tables", "figures", "videos"))
+        overlay = tmp_path / f"budget{k_extended}.yaml"
+        overlay.write_text(f"scene: {{goal: {{x: 3.0, y: 1.0}}}}\nrrt: {{k_extended: {k_extended}}}\n")
+        run = snakemake(workdir, "tables", overlays=[overlay])
+        assert run.returncode == 0, run.stderr[-3000:]
+        tables[k_extended] = workdir / "results"
+    long, short = tables[16], tables[8]
+    for name in ("tables/sratio.csv", "tables/summary.csv", "tables/fig10.csv", "tables/speed.csv"):
+        assert (long / name).read_bytes() == (short / name).read_bytes(), name
+    for path in (long / "trials").rglob("*.json"):
+        assert path.read_bytes() == (short / path.relative_to(long)).read_bytes(), path
+    trials = pd.read_csv(long / "tables/trials.csv")
+    assert trials.success.any() and (trials.reached_at > 8).any()  # both kinds of run are in the study
+    budget = pd.read_csv(long / "tables/budget.csv")
+    assert sorted(budget.k.unique()) == [8, 16]
+    at_k_max = budget[budget.k == 8].set_index(["robot", "strategy", "broken"]).sratio.sort_index()
+    sratio = pd.read_csv(long / "tables/sratio.csv").set_index(["robot", "strategy", "broken"]).sratio.sort_index()
+    assert at_k_max.equals(sratio)

@@ -142,12 +142,14 @@ def cmd_tables(args) -> None:
     from . import sratio
     from .evaluation import TRIAL_COLUMNS
     from .io import atomic_path, read_json, read_table
+    from .rrt_mp import k_extended
 
     trials = pd.concat([read_table(path, TRIAL_COLUMNS) for path in args.trials], ignore_index=True)
     table = sratio.sratio(trials)
     speed = sratio.speeds([read_json(path, "trials") for path in args.details])
+    rrt = _settings(args.settings)["rrt"]
     tables = {"sratio": table, "summary": sratio.summary(table, speed), "fig10": sratio.curve(table), "speed": speed,
-              "trials": trials}
+              "trials": trials, "budget": sratio.budget(trials, rrt["k_max"], k_extended(rrt))}
     for name, frame in tables.items():
         with atomic_path(f"{args.out_dir}/{name}.csv") as tmp:
             frame.to_csv(tmp, index=False, float_format="%.6g")
@@ -168,6 +170,9 @@ def cmd_figure(args) -> None:
         figures.fig09_speed(read_table(args.table, ["robot", "strategy", "level", "speed"]), args.out)
     elif args.name == "fig10":
         figures.fig10_curves(read_table(args.table, ["robot", "level", "strategy", "threshold", "percent"]), args.out)
+    elif args.name == "fig10_budget":
+        figures.fig10_budget(read_table(args.table, ["robot", "level", "broken", "strategy", "k", "sratio"]),
+                             _settings(args.settings)["rrt"]["k_max"], args.out)
     elif args.name == "fig11":
         if not len(args.robots) == len(args.sets) == len(args.primitives) // 4 or len(args.primitives) % 4:
             raise ValueError("fig11 needs, per robot, one failure set and four primitives files")
@@ -314,9 +319,10 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--trials", nargs="+", required=True, help="trial CSVs of the evaluate stage")
     p.add_argument("--details", nargs="+", required=True, help="their JSON details (executed primitives)")
     p.add_argument("--out-dir", required=True)
+    p.add_argument("--settings", required=True, help="JSON with the rrt section (k_max, k_extended: budget.csv)")
     p.set_defaults(func=cmd_tables)
     p = sub.add_parser("figure", help="one of the paper's figures")
-    p.add_argument("name", choices=["fig07", "fig08", "fig09", "fig10", "fig11", "fig12", "convergence"])
+    p.add_argument("name", choices=["fig07", "fig08", "fig09", "fig10", "fig10_budget", "fig11", "fig12", "convergence"])
     p.add_argument("--out", required=True, help="output PNG (a PDF is written beside it)")
     p.add_argument("--robots", nargs="*", default=[], help="robot files (fig07, fig11)")
     p.add_argument("--sets", nargs="*", default=[], help="failure set per robot (fig11)")
@@ -326,8 +332,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--details", nargs="*", default=[], help="fig08: the trials JSONs of r, a and m")
     p.add_argument("--robot", help="fig08: robot name")
     p.add_argument("--broken", help="fig08: failure set")
-    p.add_argument("--settings", default="{}", help="fig08: JSON with the scene and rrt sections")
-    p.add_argument("--table", help="fig09: speed.csv; fig10: fig10.csv; fig12: fig12.csv")
+    p.add_argument("--settings", default="{}", help="fig08: JSON with the scene and rrt sections; fig10_budget: rrt")
+    p.add_argument("--table", help="fig09: speed.csv; fig10: fig10.csv; fig10_budget: budget.csv; fig12: fig12.csv")
     p.set_defaults(func=cmd_figure)
     return top
 

@@ -111,6 +111,14 @@ def check(config: dict) -> dict[str, Robot]:
         load_robot(robot_path(config, config["reality"]["robot"]))
     except RobotError as err:
         raise ConfigError(f"reality.robot {config['reality']['robot']!r}: {err}") from None
+    rrt = config["rrt"]
+    if rrt.get("k_extended") is not None and rrt["k_extended"] < rrt["k_max"]:
+        raise ConfigError(f"rrt.k_extended: {rrt['k_extended']} is below rrt.k_max {rrt['k_max']}; runs go on"
+                          " past K_max up to it (k_extended: k_max turns the extension off, null: 2 x k_max)")
+    sample = config["failures"]["sample"]
+    if isinstance(sample, list) and len(sample) != len(config["failures"]["levels"]):
+        raise ConfigError(f"failures.sample: {len(sample)} entries for {len(config['failures']['levels'])} levels;"
+                          " a list holds one sample size (or null: every set) per entry of failures.levels")
     for name in config["robots"]:
         too_many = [i for i in config["failures"]["levels"] if i >= robots[name].m]
         if too_many:

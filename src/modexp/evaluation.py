@@ -21,8 +21,10 @@ from .rrt_mp import grow
 
 log = logging.getLogger("modexp")
 STRATEGIES = ("r", "a", "m")
+# success and what follows are the run at K_max (the paper's); reached_at and
+# extension_simulations come from the same run continued up to rrt.k_extended
 TRIAL_COLUMNS = ["robot", "strategy", "broken", "level", "run", "seed", "success", "iterations", "tree_size",
-                 "plan_length", "distance", "simulations", "cache_hits"]
+                 "plan_length", "distance", "simulations", "cache_hits", "reached_at", "extension_simulations"]
 
 
 def execute(learner: Learner, primitives_json: dict, failure: Failure) -> list[dict]:
@@ -68,11 +70,15 @@ def evaluate(learner: Learner, robot: str, strategy: str, sets) -> list[tuple]:
                 "run": run, "seed": int(seed.generate_state(1)[0]), "success": result.success,
                 "iterations": result.iterations, "tree_size": len(result.tree.states), "plan_length": len(steps),
                 "distance": result.distance, "simulations": result.simulations, "cache_hits": result.cache_hits,
+                "reached_at": result.reached_at, "extension_simulations": result.extension_simulations,
             })
-            log.info("%s run %d: %s in %d iterations", failure.name, run,
-                     "reached the goal" if result.success else "missed", result.iterations)
+            log.info("%s run %d: %s in %d iterations%s", failure.name, run,
+                     "reached the goal" if result.success else "missed", result.iterations,
+                     "" if result.success else f", reached at {result.reached_at} past K_max"
+                     if result.reached_at is not None else ", not reached by k_extended")
             plans.append({"run": run, "success": result.success, "steps": steps})
             if run == 0:
                 tree = dict(result.tree.to_json(), plan=result.plan_nodes, success=result.success)
-        out.append((pd.DataFrame(rows, columns=TRIAL_COLUMNS), plans, tree))
+        table = pd.DataFrame(rows, columns=TRIAL_COLUMNS).astype({"reached_at": "Int64"})  # empty: not reached
+        out.append((table, plans, tree))
     return out

@@ -53,14 +53,17 @@ def parse(text: str, m: int) -> Failure:
     return Failure.at_start(joints)
 
 
-def failure_sets(m: int, levels, sample: int | None = None, seed: int = 0) -> list[str]:
+def failure_sets(m: int, levels, sample: int | list | None = None, seed: int = 0) -> list[str]:
     """Names of every combination of i broken modules for each level i.
 
     With `sample`, a seeded sample of at most that many sets per level (level 0 always has
-    its single set), so the quick study keeps every level.
+    its single set), so the quick study keeps every level; a list gives one such number per
+    level (None: every combination), so a study can keep the small levels whole and sample
+    the large ones.
     """
     names = []
-    for level in levels:
+    per_level = sample if isinstance(sample, list) else [sample] * len(levels)
+    for level, sample in zip(levels, per_level):
         combos = [name(c) for c in itertools.combinations(range(m), level)]
         if sample is not None and len(combos) > sample:
             rng = np.random.default_rng([seed, m, level])

@@ -123,6 +123,36 @@ def fig10_curves(curves, png) -> None:
     save(fig, png)
 
 
+def fig10_budget(table, k_max: int, png) -> None:
+    """% of the B_i failure sets with s-ratio 100 % against the planning budget k: whether a
+    comparison of strategies at the paper's K_max is decided by the primitives or the budget."""
+    from .sratio import budget_share
+
+    shares = budget_share(table)
+    robots = sorted(shares["robot"].unique())
+    levels = sorted(shares["level"].unique())
+    fig, axes = plt.subplots(len(robots), len(levels), figsize=(2.8 * len(levels), 2.6 * len(robots)),
+                             squeeze=False, sharex=True, sharey=True)
+    for row, robot in zip(axes, robots):
+        for ax, level in zip(row, levels):
+            sub = shares[(shares.robot == robot) & (shares.level == level)]
+            for strategy in STRATEGIES:
+                line = sub[sub.strategy == strategy]
+                if len(line):
+                    ax.plot(line.k, line.percent, "-o", ms=2.5, color=COLOURS[strategy], label=LABELS[strategy])
+            ax.axvline(k_max, color="k", ls="--", lw=0.8)
+            sets = int(sub["sets"].max()) if len(sub) else 0
+            ax.set_title(f"{robot}, {level} broken (B = {sets})", fontsize=8)
+            ax.set_ylim(-3, 103)
+            ax.grid(alpha=0.3)
+        row[0].set_ylabel("% of sets with s-ratio 100 %")
+    for ax in axes[-1]:
+        ax.set_xlabel(f"RRT-MP budget k [iterations] (dashed: K_max = {k_max})")
+    axes[0][0].legend(fontsize=7, loc="lower right")
+    fig.tight_layout()
+    save(fig, png)
+
+
 def _trajectories(ax, primitives, start) -> None:
     for k, p in enumerate(primitives):
         traj = np.array(p["trajectory"]) - start

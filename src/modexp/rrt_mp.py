@@ -19,10 +19,17 @@ Applying a primitive to a node is deterministic, so the result is cached and a n
 expanded again with the same primitive is not simulated again; nor is the same edge added
 to the tree twice: an iteration whose feasible results are all in the tree already adds
 nothing (and still counts towards K_max).
+
+An s-ratio is a function of the planning budget. The draws up to iteration k do not depend
+on K_max, so a run that misses the goal by K_max goes on up to k_extended and records the
+iteration at which it got there (`reached_at`): one run gives the s-ratio at every budget.
+Everything else of the run (success, plan, tree, simulations) is as it was at K_max, the same
+as without the extension.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -62,6 +69,10 @@ class Tree:
             node = self.parent[node]
         return nodes[::-1]
 
+    def copy(self) -> "Tree":
+        """The tree as it is now (the nodes are shared, never changed)."""
+        return Tree(*(list(getattr(self, name)) for name in self.__dataclass_fields__))
+
     def to_json(self) -> dict:
         return {"pivot": np.array(self.pivots).round(4).tolist(), "parent": self.parent, "primitive": self.primitive}
 
@@ -75,6 +86,8 @@ class Result:
     distance: float  # rho of that node to the goal, module sizes
     simulations: int
     cache_hits: int
+    reached_at: int | None = None  # iteration the goal was reached, up to k_extended; None: not by then
+    extension_simulations: int = 0  # simulations spent past K_max (on a run that missed by then)
 
     @property
     def plan_nodes(self) -> list[int]:
@@ -131,8 +144,12 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
                       simulations, hits)
 
     if np.linalg.norm(tree.pivots[0] - goal) < rrt["d_goal"]:
-        return finish(True, 0, 0)
-    for iteration in range(1, rrt["k_max"] + 1):
+        return dataclasses.replace(finish(True, 0, 0), reached_at=0)
+    k_max = rrt["k_max"]
+    at_budget = None  # the run as it stood at K_max, once it missed the goal by then
+    for iteration in range(1, k_extended(rrt) + 1):
+        if iteration == k_max + 1:
+            at_budget = dataclasses.replace(finish(False, k_max), tree=tree.copy())
         q_rand = goal if rng.random() < rrt["goal_bias"] else rng.uniform(low, high)
         near = tree.nearest(q_rand)
         # one draw per primitive whatever the cache holds, so plans do not depend on the cache
@@ -169,8 +186,18 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
         node = tree.add(state, pivot, near, edges[best][0], edges[best][1], (arrived or nstep) * dt)
         expanded.add((near, edges[best][0]))
         if arrived is not None:
-            return finish(True, iteration, node)
-    return finish(False, rrt["k_max"])
+            if at_budget is None:
+                return dataclasses.replace(finish(True, iteration, node), reached_at=iteration)
+            return dataclasses.replace(at_budget, reached_at=iteration,
+                                       extension_simulations=simulations - at_budget.simulations)
+    if at_budget is None:  # no extension (k_extended = K_max)
+        return finish(False, k_max)
+    return dataclasses.replace(at_budget, extension_simulations=simulations - at_budget.simulations)
+
+
+def k_extended(rrt: dict) -> int:
+    """The last iteration a run that missed the goal by K_max goes on to (default 2 x K_max)."""
+    return rrt.get("k_extended") or 2 * rrt["k_max"]
 
 
 def replay_states(learner: Learner, steps: list[dict], failure: Failure, start: np.ndarray | None = None) -> list:

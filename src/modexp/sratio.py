@@ -10,6 +10,7 @@ from . import failure
 from .evaluation import STRATEGIES
 
 THRESHOLDS = np.arange(0, 101, 5)
+BUDGET_STEP = 25  # iterations between the budgets of budget.csv
 
 
 def sratio(trials: pd.DataFrame) -> pd.DataFrame:
@@ -57,3 +58,27 @@ def speeds(details: list[dict]) -> pd.DataFrame:
                          "level": failure.level(d["broken"]),
                          "primitive": p["name"], "speed": p["displacement"] if p["feasible"] else 0.0})
     return pd.DataFrame(rows, columns=["robot", "strategy", "broken", "level", "primitive", "speed"])
+
+
+def budgets(k_max: int, k_extended: int) -> list[int]:
+    """The budgets k of budget.csv: every BUDGET_STEP iterations, K_max and k_extended."""
+    return sorted({*range(BUDGET_STEP, k_extended + 1, BUDGET_STEP), k_max, k_extended})
+
+
+def budget(trials: pd.DataFrame, k_max: int, k_extended: int) -> pd.DataFrame:
+    """The s-ratio of each robot, failure set and strategy had RRT-MP stopped after k
+    iterations, for every budget k up to k_extended: the runs that reached the goal by k.
+    At k = K_max it is sratio.csv's."""
+    keys = ["robot", "level", "broken", "strategy"]
+    reached = trials["reached_at"].astype("Float64").fillna(np.inf).to_numpy(dtype=float)
+    frames = []
+    for k in budgets(k_max, k_extended):
+        by_k = trials[keys].assign(k=k, sratio=100.0 * (reached <= k))
+        frames.append(by_k.groupby(keys + ["k"], sort=True)["sratio"].mean().reset_index())
+    return pd.concat(frames).sort_values(keys + ["k"], ignore_index=True)
+
+
+def budget_share(table: pd.DataFrame) -> pd.DataFrame:
+    """Per robot, level, strategy and budget k: the % of failure sets whose s-ratio is 100 %."""
+    grouped = table.groupby(["robot", "level", "strategy", "k"], sort=True)["sratio"]
+    return grouped.agg(sets="size", percent=lambda s: 100.0 * (s >= 100).mean()).reset_index()

@@ -7,6 +7,7 @@ rule tables:
         trials=per_set("results/trials/{robot}/{strategy}/{broken}.csv"),
         details=per_set("results/trials/{robot}/{strategy}/{broken}.json"),
     params:
+        settings=lambda wildcards: settings(rrt=("k_max", "k_extended")),
         code=code_hash("sratio"),
     output:
         sratio=report("results/tables/sratio.csv", caption=caption("sratio"), category="Tables"),
@@ -14,11 +15,12 @@ rule tables:
         fig10=report("results/tables/fig10.csv", caption=caption("fig10_table"), category="Tables"),
         speed=report("results/tables/speed.csv", caption=caption("speed"), category="Tables"),
         trials=report("results/tables/trials.csv", caption=caption("trials"), category="Tables"),
+        budget=report("results/tables/budget.csv", caption=caption("budget_table"), category="Tables"),
     log:
         "results/logs/tables.log",
     shell:
         "modexp tables --trials {input.trials} --details {input.details}"
-        " --out-dir results/tables > {log} 2>&1"
+        " --settings {params.settings:q} --out-dir results/tables > {log} 2>&1"
 
 
 rule fig07:
@@ -79,6 +81,21 @@ rule fig10:
         "modexp figure fig10 --table {input} --out {output.png} > {log} 2>&1"
 
 
+rule fig10_budget:
+    input:
+        "results/tables/budget.csv",
+    output:
+        png=report("results/figures/fig10_budget.png", caption=caption("fig10_budget"), category="Figures"),
+        pdf="results/figures/fig10_budget.pdf",
+    params:
+        settings=lambda wildcards: settings(rrt=("k_max",)),
+        code=FIGURE_CODE,
+    log:
+        "results/logs/fig10_budget.log",
+    shell:
+        "modexp figure fig10_budget --table {input} --settings {params.settings:q} --out {output.png} > {log} 2>&1"
+
+
 rule fig11:
     input:
         primitives=fig11_inputs,
@@ -116,5 +133,6 @@ rule figures:
         [f"results/figures/fig08_{robot}_{broken}.png" for robot, broken in EXAMPLES],
         "results/figures/fig09.png",
         "results/figures/fig10.png",
+        "results/figures/fig10_budget.png",
         "results/figures/fig11.png" if FIG11 else [],
         "results/figures/convergence.png",

@@ -105,7 +105,11 @@ properties:
         minItems: 1
         uniqueItems: true
         default: [0, 1, 2, 3]
-      sample: {type: [integer, "null"], minimum: 1, default: null}
+      sample:
+        oneOf:
+          - {type: [integer, "null"], minimum: 1}
+          - {type: array, items: {type: [integer, "null"], minimum: 1}}
+        default: null
     default: {}
   scene:
     type: object
@@ -152,6 +156,7 @@ properties:
     additionalProperties: false
     properties:
       k_max: {type: integer, minimum: 1, default: 150}
+      k_extended: {type: [integer, "null"], minimum: 1, default: null}
       d_goal: {type: number, exclusiveMinimum: 0, default: 1.0}
       runs: {type: integer, minimum: 1, default: 20}
       p_random: {type: number, minimum: 0, maximum: 1, default: 0.1}
