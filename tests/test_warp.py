@@ -17,7 +17,8 @@ from modexp.config import ConfigError, check, robot_path
 from modexp.failure import Failure
 from modexp.primitive import Learner
 from modexp.robot import load_robot
-from modexp.simulation import DIVERGED, FEASIBLE, TOUCHED_OBSTACLE, TURNED_OVER, simulator
+from modexp.backends import simulator
+from modexp.simulation import DIVERGED, FEASIBLE, TOUCHED_OBSTACLE, TURNED_OVER
 
 from test_simulation import infeasible_starts, random_x
 
@@ -112,9 +113,9 @@ def test_learning_runs_on_the_warp_backend(smoke_config):
 
 
 def test_warp_backend_without_the_extra_is_one_clear_error(monkeypatch, quadropod, smoke_config):
-    import modexp.simulation as simulation
+    import modexp.backends as backends
 
-    monkeypatch.setattr(simulation, "warp_installed", lambda: False)
+    monkeypatch.setattr(backends, "warp_installed", lambda: False)
     with pytest.raises(ValueError, match=r"pip install -e '\.\[warp\]'"):
         simulator(quadropod.sim.model, "warp")
     with pytest.raises(ConfigError, match=r"pip install -e '\.\[warp\]'"):

@@ -89,7 +89,7 @@ def check_files(paths) -> dict:
 def check(config: dict) -> dict[str, Robot]:
     """Raise ConfigError naming the key of the first problem; return the parsed robots."""
     if config["physics"]["backend"] == "warp":
-        from .simulation import WARP_MISSING, warp_installed
+        from .backends import WARP_MISSING, warp_installed
 
         if not warp_installed():
             raise ConfigError(WARP_MISSING)

@@ -20,7 +20,8 @@ from .failure import Failure
 from .model import compile_model, model_xml
 from .pso import PSO, CooperativePSO
 from .robot import Robot
-from .simulation import REASONS, Backend, simulator
+from .backends import simulator
+from .simulation import REASONS, Backend
 
 log = logging.getLogger("modexp")
 TRAJECTORY_STRIDE = 5  # keep every 5th pivot position in the JSON: smooth enough to draw

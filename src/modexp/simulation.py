@@ -9,7 +9,6 @@ over, touched an obstacle, diverged) are flagged, never raised.
 from __future__ import annotations
 
 import copy
-import importlib.util
 from dataclasses import dataclass, fields
 
 import mujoco
@@ -47,29 +46,6 @@ class Outcome:
     def rows(self, rows) -> "Outcome":
         """The outcome of some rollouts of the batch (a lockstep job's share)."""
         return Outcome(**{f.name: getattr(self, f.name)[rows] for f in fields(self)})
-
-
-BACKENDS = ("mujoco", "warp")
-WARP_MISSING = "physics.backend warp needs MuJoCo Warp, which is not installed: pip install -e '.[warp]'"
-
-
-def warp_installed() -> bool:
-    """Whether the `warp` extra is installed (checked before a study starts, without importing it)."""
-    return all(importlib.util.find_spec(name) is not None for name in ("warp", "mujoco_warp"))
-
-
-def simulator(model: mujoco.MjModel, backend: str = "mujoco", nthread: int = 1):
-    """The `physics.backend` simulator of a compiled model: MuJoCo's C rollout (default, float64,
-    many threads) or MuJoCo Warp (float32, thousands of worlds on a GPU; the `warp` extra)."""
-    if backend == "mujoco":
-        return Simulator(model, nthread)
-    if backend == "warp":
-        if not warp_installed():
-            raise ValueError(WARP_MISSING)
-        from .simulation_warp import WarpSimulator
-
-        return WarpSimulator(model, nthread)
-    raise ValueError(f"physics.backend: {backend!r} is not one of {', '.join(BACKENDS)}")
 
 
 class Backend:

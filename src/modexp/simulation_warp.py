@@ -23,7 +23,7 @@ import copy
 import mujoco
 import numpy as np
 
-import warp as wp  # the simulator factory turns a missing package into one line
+import warp as wp  # the factory (modexp.backends) turns a missing package into one line
 
 wp.config.log_level = wp.LOG_WARNING  # no "Module ... load" line per kernel on stdout
 import mujoco_warp as mjw  # noqa: E402
