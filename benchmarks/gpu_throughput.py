@@ -117,7 +117,7 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=os.cpu_count(), help="threads of the C backend (default: every core)")
     ap.add_argument("--robots", nargs="*", default=["lizard", "quadropod"])
     ap.add_argument("--results", default="results", help="a run's results: its simulations are counted")
-    ap.add_argument("--config", nargs="*", default=[], help="overlays of config/config.yaml of the run in --results")
+    ap.add_argument("--config", nargs="*", default=[], help="overlays of config/config.yaml of the run in --results (paths as for Snakemake)")
     args = ap.parse_args()
     from modexp.simulation_warp import WarpSimulator
 

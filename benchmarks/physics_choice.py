@@ -8,7 +8,7 @@
             points move (module sizes), the physics difference without the search's
   s-ratio   strategy r on the healthy robot, rrt.runs RRT-MP runs with this cone's primitives
 
-  python benchmarks/physics_choice.py [--robots lizard quadropod] [--config quick.yaml]
+  python benchmarks/physics_choice.py [--robots lizard quadropod] [--config config/quick.yaml]
       [--set '{"pso": {"iterations": 10}}']   # a quicker, rougher look
 """
 
@@ -34,7 +34,7 @@ CONES = ("elliptic", "pyramidal")
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--robots", nargs="*", default=["lizard", "quadropod"])
-    ap.add_argument("--config", nargs="*", default=[], help="overlays of config/config.yaml")
+    ap.add_argument("--config", nargs="*", default=[], help="overlays of config/config.yaml (paths as for Snakemake)")
     ap.add_argument("--set", default="{}", help="JSON merged into the config, e.g. a shorter PSO")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--repeats", type=int, default=5)

@@ -33,7 +33,7 @@ def main() -> None:
     ap.add_argument("--robot", default="lizard")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--repeats", type=int, default=5)
-    ap.add_argument("--config", nargs="*", default=[], help="overlays of config/config.yaml, e.g. quick.yaml")
+    ap.add_argument("--config", nargs="*", default=[], help="overlays of config/config.yaml (paths as for Snakemake), e.g. config/quick.yaml")
     args = ap.parse_args()
     config = load(ROOT, *args.config)
     learner = Learner.build(load_robot(robot_path(config, args.robot)), config, args.threads)

@@ -8,7 +8,7 @@ point. The floor is how far the end point moves at dt when the start is shifted 
 a gait whose contacts amplify that much (a foot that lands or slips one step earlier) moves as
 far with any timestep, and no dt makes it agree better than its floor.
 
-  python benchmarks/timestep_check.py [--results results] [--config quick.yaml]
+  python benchmarks/timestep_check.py [--results results] [--config config/quick.yaml]
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--results", default="results")
-    ap.add_argument("--config", nargs="*", default=[], help="overlays of config/config.yaml")
+    ap.add_argument("--config", nargs="*", default=[], help="overlays of config/config.yaml (paths as for Snakemake)")
     ap.add_argument("--robots", nargs="*", default=["lizard", "quadropod"])
     args = ap.parse_args()
     config = load(ROOT, *args.config)

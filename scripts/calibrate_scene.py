@@ -14,7 +14,7 @@ learning, so moving it or the goal leaves the learned primitives as they are.
 --seed other than the study's estimates the per-run success rate on fresh runs, not just on
 the 20 the study will draw. A variant may change only the planner (rrt, scene, seed): anything
 else would need the primitives learned anew, which is the workflow's job. --configfile must name
-the overlays the primitives were learned with (e.g. quick.yaml; smoke.yaml learns other ones).
+the overlays the primitives were learned with (e.g. config/quick.yaml; config/smoke.yaml learns other ones).
 """
 
 from __future__ import annotations
@@ -54,7 +54,8 @@ def healthy_runs(config: dict, robot: str, primitives: dict):
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("robots", nargs="+")
-    p.add_argument("--configfile", action="append", default=[], help="overlay in config/, e.g. quick.yaml")
+    p.add_argument("--configfile", action="append", default=[],
+                   help="overlay of config/config.yaml, relative to the working directory as for Snakemake, e.g. config/quick.yaml")
     p.add_argument("--set", default="{}", help="config variant as JSON, merged last")
     p.add_argument("--seed", type=int, help="study seed (default: the config's)")
     p.add_argument("--runs", type=int, help="planner runs per robot (default: rrt.runs)")

@@ -7,7 +7,7 @@ area, its ratio to the hull of the predefined (healthy) or adapted primitives' e
 feasible answer the learner should at least match, from results/primitives by default), the
 growth over the last 10 iterations, the share of infeasible rollouts and the simulations spent.
 
-    .venv/bin/python scripts/taskbased_variants.py lizard --configfile quick.yaml \\
+    .venv/bin/python scripts/taskbased_variants.py lizard --configfile config/quick.yaml \\
         --set '{"primitives": {"taskbased_learner": "single"}}' \\
         --set '{"primitives": {"taskbased_learner": "single"}, "pso": {"vmax": 0.5}}'
 """
@@ -51,7 +51,8 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("robot")
     p.add_argument("--broken", default="none", help="failure set (default: the healthy robot)")
-    p.add_argument("--configfile", action="append", default=[], help="overlay in config/, e.g. quick.yaml")
+    p.add_argument("--configfile", action="append", default=[],
+                   help="overlay of config/config.yaml, relative to the working directory as for Snakemake, e.g. config/quick.yaml")
     p.add_argument("--set", action="append", default=[], help="a variant as JSON config sections (repeatable)")
     p.add_argument("--primitives", default="results/primitives", help="where the learned primitives are")
     p.add_argument("--threads", type=int, default=2)

@@ -13,8 +13,9 @@ SCHEMA = ROOT / SCHEMA_PATH
 
 
 def load_config(*overlays) -> dict:
-    """config/config.yaml with overlays merged as Snakemake merges --configfile, validated."""
-    return load(ROOT, *overlays)
+    """config/config.yaml with overlays (names in config/, or dicts) merged as Snakemake merges
+    --configfile, validated."""
+    return load(ROOT, *[o if isinstance(o, dict) else ROOT / "config" / o for o in overlays])
 
 
 @pytest.fixture(scope="session")

@@ -107,3 +107,20 @@ def test_misspelled_key_stops_snakemake_in_a_few_lines(tmp_path):
     out = run.stdout + run.stderr
     assert run.returncode != 0 and "'psoo' was unexpected); expected one of" in out
     assert len(out.splitlines()) < 15
+
+
+@pytest.mark.parametrize("script", ["calibrate_scene.py", "taskbased_variants.py"])
+def test_scripts_take_configfile_paths_as_snakemake_does(script):
+    """Relative to the working directory: `--configfile config/quick.yaml`, and a wrong path is named as tried."""
+    run = subprocess.run([sys.executable, str(ROOT / "scripts" / script), "quadropod", "--configfile",
+                          "config/nonesuch.yaml"], capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 1 and f"{ROOT / 'config/nonesuch.yaml'}: No such file or directory" in run.stderr
+    assert len(run.stderr.strip().splitlines()) == 1
+
+
+def test_taskbased_variants_reads_an_overlay_beside_the_working_directory(tmp_path):
+    (tmp_path / "mine.yaml").write_text((ROOT / "config/smoke.yaml").read_text())
+    run = subprocess.run([sys.executable, str(ROOT / "scripts/taskbased_variants.py"), "quadropod", "--configfile",
+                          "mine.yaml", "--threads", "1"], capture_output=True, text=True, cwd=tmp_path)
+    assert run.returncode == 0, run.stderr[-2000:]
+    assert "variant {}: hull" in run.stdout and "simulations" in run.stdout

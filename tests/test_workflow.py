@@ -41,7 +41,7 @@ def test_report_holds_every_figure(smoke_study):
 def test_calibration_script_runs_what_the_evaluate_stage_ran(smoke_study):
     """The healthy robot with strategy r, same config and seeds: the same runs as the study's."""
     run = subprocess.run([sys.executable, str(ROOT / "scripts/calibrate_scene.py"), "quadropod", "--configfile",
-                          "smoke.yaml", "--primitives", str(smoke_study / "results/primitives")],
+                          "config/smoke.yaml", "--primitives", str(smoke_study / "results/primitives")],
                          capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 0, run.stderr[-3000:]
     trials = pd.read_csv(smoke_study / "results/trials/quadropod/r/none.csv")

@@ -141,11 +141,12 @@ def merge(base: dict, over: dict) -> dict:
 
 def load(root: Path, *overlays) -> dict:
     """The workflow's config outside Snakemake (tests, scripts): root's config/config.yaml with
-    overlays (YAML paths relative to root/config, or dicts) merged, validated and checked."""
+    overlays (dicts, or YAML paths relative to the working directory, as Snakemake's
+    --configfile takes them) merged, validated and checked."""
     from snakemake.utils import validate
 
     root = Path(root)
-    files = [root / "config/config.yaml"] + [root / "config" / o for o in overlays if not isinstance(o, dict)]
+    files = [root / "config/config.yaml"] + [Path(o).absolute() for o in overlays if not isinstance(o, dict)]
     config = check_files(files[:1])
     problem = schema_problem(config, root / SCHEMA)
     if problem:
