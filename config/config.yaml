@@ -5,8 +5,8 @@
 
 seed: 2015                      # study seed; every job's randomness derives from it (the paper's year)
 robots: [lizard, quadropod]     # paper: the failure-recovery study's robots (Fig. 7)
-gallery: [lizard, quadropod, dog, sbot]   # robots modelled and drawn (Figs 5, 7, 11)
-robot_dir: config/robots        # where {robot}.yaml files live
+gallery: [lizard, quadropod, dog, sbot]   # robots modelled and drawn (Figs 5, 7, 11); an overlay that sets robots and no gallery draws only its robots
+robot_dir: null                 # your own folder of {robot}.yaml files, beside the built-in config/robots (yours win); relative to the working directory
 threads: 2                      # rollout threads per heavy job (Snakemake threads)
 shard: 10                       # failure sets per adapted/taskbased/evaluate job, run in lockstep (1 = a job per set); results do not depend on it (README)
 

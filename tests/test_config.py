@@ -1,13 +1,14 @@
 import copy
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from modexp.config import ConfigError, check
+from modexp.config import ConfigError, check, load, robot_path
 
 from conftest import ROOT, SCHEMA
 
@@ -124,3 +125,56 @@ def test_taskbased_variants_reads_an_overlay_beside_the_working_directory(tmp_pa
                           "mine.yaml", "--threads", "1"], capture_output=True, text=True, cwd=tmp_path)
     assert run.returncode == 0, run.stderr[-2000:]
     assert "variant {}: hull" in run.stdout and "simulations" in run.stdout
+
+
+SNAKE6 = """name: Snake6
+description: six modules in a line, pitch and yaw alternating (a user's robot, outside config/robots)
+modules:
+  - {index: 0, hinge: pitch}
+""" + "".join(f"  - {{index: {i}, parent: {i - 1}, face: front, hinge: {('yaw', 'pitch')[i % 2]}}}\n" for i in range(1, 6))
+
+
+def own_robots(tmp_path, **files) -> Path:
+    folder = tmp_path / "myrobots"
+    folder.mkdir()
+    for name, text in files.items():
+        (folder / f"{name}.yaml").write_text(text)
+    return folder
+
+
+def test_own_robots_add_to_the_built_in_ones_and_the_gallery_follows(tmp_path):
+    """An overlay with only robot_dir and robots: `modexp config` and a dry run pass, the
+    built-in robots (reality.robot's Quadropod) are still found, and only the snake is drawn."""
+    own_robots(tmp_path, snake6=SNAKE6)
+    overlay = tmp_path / "mine.yaml"
+    overlay.write_text("robot_dir: myrobots\nrobots: [snake6]\n")  # relative to the working directory
+    check = subprocess.run([sys.executable, "-m", "modexp", "config", str(overlay)], capture_output=True, text=True,
+                           cwd=ROOT)
+    assert check.returncode == 2 and "myrobots: no such folder" in check.stderr  # ROOT has no myrobots
+    overlay.write_text(f"robot_dir: {tmp_path / 'myrobots'}\nrobots: [snake6]\n")
+    check = subprocess.run([sys.executable, "-m", "modexp", "config", str(overlay)], capture_output=True, text=True,
+                           cwd=ROOT)
+    assert check.returncode == 0, check.stderr
+    overlay.write_text("robot_dir: myrobots\nrobots: [snake6]\n")
+    run = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2", "--configfile", str(overlay),
+                          "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path)],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 0, run.stderr[-2000:]
+    assert "results/primitives/snake6/taskbased/0-2-4.json" in run.stdout
+    assert "results/models/snake6.png" in run.stdout and "results/models/lizard.png" not in run.stdout
+    assert str(ROOT / "config/robots/quadropod.yaml") in run.stdout  # Fig. 12's robot, built in
+
+
+def test_a_users_robot_file_wins_over_the_built_in_one(tmp_path):
+    folder = own_robots(tmp_path, dog=SNAKE6)
+    config = load(ROOT, {"robot_dir": str(folder)})
+    assert robot_path(config, "dog") == folder / "dog.yaml"
+    assert robot_path(config, "quadropod") == ROOT / "config/robots/quadropod.yaml"
+    assert check(config)["dog"].m == 6
+    assert config["gallery"] == ["lizard", "quadropod", "dog", "sbot"]  # no robots set: the paper's gallery
+
+
+def test_a_robot_in_no_folder_is_named_with_the_folders_tried(tmp_path):
+    folder = own_robots(tmp_path, snake6=SNAKE6)
+    with pytest.raises(ConfigError, match=f"robot 'eel': no robot file eel.yaml in {folder} or {ROOT / 'config/robots'}"):
+        load(ROOT, {"robot_dir": str(folder), "robots": ["eel"]})

@@ -20,14 +20,41 @@ from .robot import Robot, RobotError, load_robot
 
 
 SCHEMA = "workflow/schemas/config.schema.yaml"  # relative to the workflow's root
+BUILT_IN_ROBOTS = "config/robots"  # relative to the workflow's root
 
 
 class ConfigError(ValueError):
     """A config value that cannot work; the message names the key."""
 
 
+def resolve_robot_dirs(config: dict, root) -> None:
+    """Turn `robot_dir` into the folders robot_path searches, in order: the user's own
+    (relative to the working directory, as --configfile paths are), then the built-in
+    robots, so a user's robots add to them and a user's file wins where a name is in both."""
+    own = config["robot_dir"]
+    own = [] if own is None else [own] if isinstance(own, str) else own
+    folders = [Path(folder).absolute() for folder in own]
+    for folder in folders:
+        if not folder.is_dir():
+            raise ConfigError(f"robot_dir: {folder}: no such folder")
+    config["robot_dir"] = list(dict.fromkeys(map(str, folders + [Path(root).absolute() / BUILT_IN_ROBOTS])))
+
+
 def robot_path(config: dict, name: str) -> Path:
-    return Path(config["robot_dir"]) / f"{name}.yaml"
+    """The robot's file in the first of the `robot_dir` folders (resolved) that holds one."""
+    folders = [config["robot_dir"]] if isinstance(config["robot_dir"], str) else config["robot_dir"]
+    paths = [Path(folder) / f"{name}.yaml" for folder in folders]
+    found = [path for path in paths if path.is_file()]
+    if not found:
+        raise RobotError(f"no robot file {name}.yaml in {' or '.join(map(str, folders))}")
+    return found[0]
+
+
+def follow_robots(config: dict, overlays: dict) -> None:
+    """The gallery (Fig. 7, beside the study robots) follows `robots`: overlays that name their
+    own robots and no gallery draw only those, not the paper's gallery of config/config.yaml."""
+    if "robots" in overlays and "gallery" not in overlays:
+        config["gallery"] = []
 
 
 def study_robots(config: dict) -> list[str]:
@@ -151,14 +178,16 @@ def load(root: Path, *overlays) -> dict:
     problem = schema_problem(config, root / SCHEMA)
     if problem:
         raise ConfigError(problem)
-    named = iter(files[1:])
+    named, user = iter(files[1:]), {}
     for over in overlays:  # checked after each overlay, so the one that breaks the config is named
         source = "--set" if isinstance(over, dict) else next(named)
-        config = merge(config, over if isinstance(over, dict) else check_files([source]))
+        over = over if isinstance(over, dict) else check_files([source])
+        config, user = merge(config, over), merge(user, over)
         problem = schema_problem(config, root / SCHEMA)
         if problem:
             raise ConfigError(f"{source}: {problem}")
     validate(config, str(root / SCHEMA))  # fills in the schema's defaults
-    config["robot_dir"] = str(root / config["robot_dir"])
+    follow_robots(config, user)
+    resolve_robot_dirs(config, root)
     check(config)
     return config

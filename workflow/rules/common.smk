@@ -4,15 +4,17 @@ import sys
 
 from snakemake.utils import validate
 
-from modexp.config import SCHEMA, ConfigError, check, robot_path, schema_problem, study_robots, study_sets
+from modexp.config import (SCHEMA, ConfigError, check, follow_robots, resolve_robot_dirs, robot_path, schema_problem,
+                           study_robots, study_sets)
 from modexp.provenance import code_hash
 
 if problem := schema_problem(config, os.path.join(workflow.basedir, SCHEMA)):
     raise WorkflowError(f"config: {problem}")
 validate(config, os.path.join(workflow.basedir, SCHEMA))  # fills in the defaults
-if not os.path.isabs(config["robot_dir"]):
-    config["robot_dir"] = os.path.join(workflow.basedir, config["robot_dir"])
 try:
+    # what the --configfile overlays and --config set, merged, beside config/config.yaml
+    follow_robots(config, workflow.config_settings.overwrite_config)
+    resolve_robot_dirs(config, workflow.basedir)  # the user's robot_dir relative to the working directory
     ROBOTS = check(config)
 except ConfigError as err:
     raise WorkflowError(f"config: {err}")

@@ -23,7 +23,10 @@ properties:
     items: {$ref: "#/definitions/name"}
     uniqueItems: true
     default: []
-  robot_dir: {type: string, default: config/robots}
+  robot_dir:
+    type: [string, array, "null"]
+    items: {type: string}
+    default: null
   threads: {type: integer, minimum: 1, default: 2}
   shard: {type: integer, minimum: 1, default: 10}
   module:
