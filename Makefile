@@ -3,6 +3,7 @@
 #   make study CONFIG="config/quick.yaml my.yaml"   overlays, checked first (file and line named)
 #   make study CORES=4                              limit the cores (default: every core)
 #   make test EXTRAS=warp                           with optional dependencies (pyproject.toml), e.g. MuJoCo Warp
+#   make docs                                       regenerate docs/configuration.md from the schema
 PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
@@ -17,7 +18,7 @@ CONFIGFILES = $(if $(strip $(CONFIG)),--configfile $(CONFIG))
 # Snakemake runs in this directory (scripts/unlock_if_idle.py).
 RECOVER = $(BIN)/modexp config $(CONFIG) && $(BIN)/python scripts/unlock_if_idle.py $(CONFIG)
 
-.PHONY: install study quick smoke test clean
+.PHONY: install study quick smoke test docs clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -39,6 +40,9 @@ smoke: study            ## every stage on a tiny budget, a few minutes
 
 test: install           ## the test suite
 	$(BIN)/python -m pytest -q
+
+docs: install           ## docs/configuration.md, generated from the config schema's descriptions
+	$(BIN)/python -m modexp.reference
 
 clean:
 	rm -rf results .snakemake
