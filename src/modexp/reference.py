@@ -26,7 +26,10 @@ HEADER = """# Configuration reference
 Generated from `workflow/schemas/config.schema.yaml` by `python -m modexp.reference`
 (`make docs`); edit the schema's descriptions, not this file. `config/config.yaml` is the
 paper's study and gives each value's reason beside it; overlays (`--configfile`) change
-some keys and keep the rest. The default is what a run gets without overlays:
+some keys and keep the rest. The schema checks every value before any job runs: a wrong type,
+a value out of range or an unknown key stops the run with a message that names the key; so
+does a robot file that does not parse (robot files: [robots.md](robots.md); checking
+overlays: [running.md](running.md)). The default is what a run gets without overlays:
 `config/config.yaml`'s value, else the schema's. Lengths in the scene, the costs and the
 planner are in module sizes.
 
