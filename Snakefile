@@ -1,7 +1,7 @@
 # modexp: the study "Automatic learning of motion primitives for modular robots" as a workflow.
 # Each stage is one file in workflow/rules; every rule is thin and calls the modexp package.
-# Targets: all (default), models, learn, trials, tables, figures, results/figures/fig12.png; see the
-# README for partial runs. `videos` (workflow/rules/render.smk) is not part of `all`: it needs an
+# Targets: all (default), models, learn, trials, tables, figures, results/figures/fig12.png; see
+# docs/running.md for partial runs. `videos` (workflow/rules/render.smk) is not part of `all`: it needs an
 # OpenGL backend, and the study must run on a machine without one.
 from snakemake.utils import min_version
 

@@ -1,6 +1,6 @@
 """Is the physics timestep fine enough? The healthy robots' predefined primitives, simulated at
 dt, dt/2 and dt/4 from the start: how far apart their end points land (module sizes; the
-README's criterion is 0.25), and each primitive's D - d at dt.
+criterion of docs/physics.md is 0.25), and each primitive's D - d at dt.
 
 Two more columns tell discretisation error from chaos. A first-order integrator's error halves
 with the step, so dt/2 vs dt/4 should be about half of dt vs dt/2 where dt is what moves the end

@@ -6,9 +6,9 @@
 seed: 2015                      # study seed; every job's randomness derives from it (the paper's year)
 robots: [lizard, quadropod]     # paper: the failure-recovery study's robots (Fig. 7)
 gallery: [lizard, quadropod, dog, sbot]   # robots modelled and drawn (Figs 5, 7, 11); an overlay that sets robots and no gallery draws only its robots
-robot_dir: null                 # your own folder of {robot}.yaml files, beside the built-in config/robots (yours win); relative to the working directory
+robot_dir: null                 # your own folder of {robot}.yaml files, beside the built-in config/robots (yours win, docs/robots.md); relative to the working directory
 threads: 2                      # rollout threads per heavy job (Snakemake threads)
-shard: 10                       # failure sets per adapted/taskbased/evaluate job, run in lockstep (1 = a job per set); results do not depend on it (README)
+shard: 10                       # failure sets per adapted/taskbased/evaluate job, run in lockstep (1 = a job per set); results do not depend on it (docs/running.md)
 
 module:
   size: 0.1                     # m; CoSMO modules are ~0.1 m cubes
@@ -24,12 +24,12 @@ servo:
   armature: 0.01                # kg m^2; gearbox reflected inertia; makes gaits less sensitive to dt
 
 physics:
-  timestep: 0.01                # s; dt/2 moves the healthy primitives' end points by little (README)
+  timestep: 0.01                # s; dt/2 moves the healthy primitives' end points by little (docs/physics.md)
   integrator: implicitfast      # stable with the servos' velocity damping at this step
-  cone: pyramidal               # friction cone; 1.6-1.7x faster than elliptic, same primitives and s-ratios (README, benchmarks/physics_choice.py)
+  cone: pyramidal               # friction cone; 1.6-1.7x faster than elliptic, same primitives and s-ratios (docs/physics.md, benchmarks/physics_choice.py)
   friction: [1.0, 0.005, 0.0001]   # sliding, torsional, rolling; plastic on a hard floor
   # mujoco: MuJoCo's C rollout, float64, the study's reference; warp: MuJoCo Warp, float32,
-  # thousands of worlds on one GPU (config/gpu.yaml), agrees within the README's tolerance
+  # thousands of worlds on one GPU (config/gpu.yaml), agrees within docs/scaling.md's tolerance
   backend: mujoco
 
 cpg:
@@ -90,7 +90,7 @@ figures:
   fig11: {quadropod: 2-6, lizard: 3-7, dog: 5-9}   # one failure set per row of Fig. 11; rows of robots outside `robots` are skipped (the Dog's, unless it is a study robot)
 
 # Videos (the `videos` target, modexp.render): the Fig. 8 example plans and the Fig. 11 rows,
-# drawn offscreen. Not part of the study: they need an OpenGL backend (README, "Videos").
+# drawn offscreen. Not part of the study: they need an OpenGL backend (docs/videos.md).
 render:
   width: 960                    # px; a plan's camera frames start, wall and goal (~20 module sizes): a module stays ~30 px wide
   height: 540                   # px; 16:9, the scene is longer (start to goal) than wide; Fig. 11 panes are half of each

@@ -1,7 +1,7 @@
 # The paper study on one GPU: overlays config/config.yaml (make study EXTRAS=warp CONFIG=config/gpu.yaml).
 # Needs the warp extra (pip install -e '.[warp]') and a CUDA device; without one, MuJoCo Warp
-# falls back to its CPU device, which is far slower than the C backend (README, "Running on a GPU").
+# falls back to its CPU device, which is far slower than the C backend (docs/scaling.md, "Running on a GPU").
 physics:
-  backend: warp                 # MuJoCo Warp: a batch of rollouts is a batch of worlds, float32; agrees within the README's tolerance
+  backend: warp                 # MuJoCo Warp: a batch of rollouts is a batch of worlds, float32; agrees within docs/scaling.md's tolerance
 threads: 1                      # a job's host work (PSO, RRT-MP) is one core; Snakemake then runs a job per core, all feeding the GPU
 shard: 500                      # every failure set of a robot in one job: a Lizard PSO iteration is 470 x 80 = 37,600 worlds, an RRT-MP iteration up to 470 x 20 x 4

@@ -1,5 +1,5 @@
 """The MuJoCo Warp backend against the C backend, on Warp's CPU device: small batches, short
-horizons (a CPU-device step costs ~10 ms whatever the batch, README "Running on a GPU").
+horizons (a CPU-device step costs ~10 ms whatever the batch, docs/scaling.md, "Running on a GPU").
 
 Agreement: float32 against float64 in contact-rich motion is not bit for bit. Over the smoke
 config's tau (100 steps of 0.01 s) the end points of seeded healthy and broken rollouts agree within

@@ -5,7 +5,7 @@ and evaluation do not change. Each rollout is a world of one `mujoco_warp` Data:
 (MuJoCo's full physics state), its controls, and its failure as data of that world (the stuck
 joints' equality constraints switched on in `eq_active`, their angles in a per-world `eq_data`).
 The physics runs in float32, so it agrees with the C backend within a tolerance, not bit for bit
-(README, "Running on a GPU"); on one device the same inputs give the same bytes.
+(docs/scaling.md, "Running on a GPU"); on one device the same inputs give the same bytes.
 
 On a CUDA device one physics step (control in, step, record out) is captured once as a CUDA
 graph and replayed per step, so Python launches one graph per step, not hundreds of kernels; on
