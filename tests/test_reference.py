@@ -1,3 +1,4 @@
+import re
 import subprocess
 import sys
 
@@ -42,3 +43,17 @@ def test_check_mode_exits_1_when_stale(tmp_path):
     stale = subprocess.run(check, capture_output=True, text=True)
     assert stale.returncode == 1 and "stale" in stale.stderr
     assert subprocess.run(check[:-1]).returncode == 0 and subprocess.run(check).returncode == 0
+
+
+def test_the_readme_is_short_and_shows_the_pictures():
+    readme = (ROOT / "README.md").read_text()
+    assert len(readme.splitlines()) <= 150
+    assert "](docs/evidence/fig10.png)" in readme and "](docs/images/plan.gif)" in readme
+
+
+def test_every_link_of_the_readme_and_the_docs_leads_to_a_file():
+    """Links, not pictures: the pictures are results that a study commits."""
+    for page in [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]:
+        for target in re.findall(r"(?<!!)\[[^\]]*\]\(([^)#\s]+)(?:#[^)]*)?\)", page.read_text()):
+            if "://" not in target:
+                assert (page.parent / target).exists(), f"{page.relative_to(ROOT)}: {target}"
