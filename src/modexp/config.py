@@ -41,12 +41,11 @@ def resolve_robot_dirs(config: dict, root) -> None:
 
 
 def robot_path(config: dict, name: str) -> Path:
-    """The robot's file in the first of the `robot_dir` folders (resolved) that holds one."""
-    folders = [config["robot_dir"]] if isinstance(config["robot_dir"], str) else config["robot_dir"]
-    paths = [Path(folder) / f"{name}.yaml" for folder in folders]
+    """The robot's file in the first of the folders of resolve_robot_dirs that holds one."""
+    paths = [Path(folder) / f"{name}.yaml" for folder in config["robot_dir"]]
     found = [path for path in paths if path.is_file()]
     if not found:
-        raise RobotError(f"no robot file {name}.yaml in {' or '.join(map(str, folders))}")
+        raise RobotError(f"no robot file {name}.yaml in {' or '.join(config['robot_dir'])}")
     return found[0]
 
 
