@@ -16,7 +16,7 @@ during learning, so moving it or the goal leaves the learned primitives as they 
 --seed other than the study's estimates the per-run success rate on fresh runs, not just on
 the 20 the study will draw. A variant may change only the planner (rrt, scene, seed): anything
 else would need the primitives learned anew, which is the workflow's job. --configfile must name
-the overlays the primitives were learned with (e.g. quick.yaml; smoke.yaml learns other ones).
+the overlays the primitives were learned with (e.g. config/quick.yaml; config/smoke.yaml learns other ones).
 Each run goes on past K_max up to rrt.k_extended, so a variant also shows the s-ratio it would
 have at twice the budget.
 """
@@ -95,7 +95,8 @@ def report(robot: str, tables, seconds: float, rrt: dict) -> str:
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("robots", nargs="+")
-    p.add_argument("--configfile", action="append", default=[], help="overlay in config/, e.g. quick.yaml")
+    p.add_argument("--configfile", action="append", default=[],
+                   help="overlay of config/config.yaml, relative to the working directory as for Snakemake, e.g. config/quick.yaml")
     p.add_argument("--set", default="{}", help="config variant as JSON, merged last")
     p.add_argument("--seed", type=int, help="study seed (default: the config's)")
     p.add_argument("--runs", type=int, help="planner runs per robot and set (default: rrt.runs)")
@@ -104,7 +105,7 @@ def main(argv=None) -> int:
     p.add_argument("--levels", nargs="+", type=int, default=[], help="every failure set of these levels")
     p.add_argument("--threads", type=int, default=2, help="rollout threads in all (default 2)")
     p.add_argument("--primitives", default="results/primitives",
-                   help="folder of the learned {robot}/predefined.json, adapted/ and taskbased/")
+                   help="folder of the learned {robot}/predefined.json, adapted/ and taskbased/ (relative to the working directory)")
     args = p.parse_args(argv)
     try:
         variant = json.loads(args.set)
@@ -118,7 +119,7 @@ def main(argv=None) -> int:
         if args.runs is not None:
             variant["rrt"] = dict(variant.get("rrt") or {}, runs=args.runs)
         config = load(ROOT, *args.configfile, variant)
-        folder = ROOT / args.primitives
+        folder = Path(args.primitives)
         jobs = {}
         for robot in args.robots:
             m = len(load_robot(robot_path(config, robot)).modules)

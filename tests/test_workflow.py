@@ -42,7 +42,7 @@ def test_report_holds_every_figure(smoke_study):
 def test_calibration_script_runs_what_the_evaluate_stage_ran(smoke_study):
     """The healthy robot with strategy r, same config and seeds: the same runs as the study's."""
     run = subprocess.run([sys.executable, str(ROOT / "scripts/calibrate_scene.py"), "quadropod", "--configfile",
-                          "smoke.yaml", "--primitives", str(smoke_study / "results/primitives")],
+                          "config/smoke.yaml", "--primitives", str(smoke_study / "results/primitives")],
                          capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 0, run.stderr[-3000:]
     trials = pd.read_csv(smoke_study / "results/trials/quadropod/r/none.csv")
@@ -56,7 +56,7 @@ def test_calibration_script_evaluates_a_strategy_on_chosen_failure_sets(smoke_st
     """Strategy a on the study's level-1 set, and the healthy set: the study's own runs, set by set."""
     broken = next(p.stem for p in (smoke_study / "results/trials/lizard/a").glob("*.csv") if p.stem != "none")
     run = subprocess.run([sys.executable, str(ROOT / "scripts/calibrate_scene.py"), "lizard", "--configfile",
-                          "smoke.yaml", "--primitives", str(smoke_study / "results/primitives"), "--strategy", "a",
+                          "config/smoke.yaml", "--primitives", str(smoke_study / "results/primitives"), "--strategy", "a",
                           "--sets", "none", broken], capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 0, run.stderr[-3000:]
     lines = run.stdout.splitlines()
