@@ -50,6 +50,8 @@ def test_summary_shares_and_median_speed():
     assert summary.loc[(1, "r"), "mean_sratio"] == pytest.approx(43.75)
     assert summary.loc[(1, "r"), "median_speed"] == 2.0
     assert summary.loc[(1, "a"), "share_100"] == 75.0
+    # Wilson interval of 3 of 4 sets: (0.75 + z^2/8 -+ z sqrt(0.75 * 0.25 / 4 + z^2/64)) / (1 + z^2/4)
+    assert summary.loc[(1, "a"), ["share_100_low", "share_100_high"]].tolist() == pytest.approx([30.06, 95.44], abs=0.01)
     assert list(summary.loc[1].index) == ["r", "a"]  # the paper's order, not the alphabet's
 
 

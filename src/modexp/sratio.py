@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from scipy.stats import binomtest
 
 from . import failure
 from .evaluation import STRATEGIES
@@ -41,11 +42,21 @@ def summary(table: pd.DataFrame, speed: pd.DataFrame) -> pd.DataFrame:
     out = grouped.agg(sets=("sratio", "size"), mean_sratio=("sratio", "mean")).reset_index()
     out["share_100"] = grouped["sratio"].apply(lambda s: 100.0 * (s >= 100).mean()).to_numpy()
     out["share_50"] = grouped["sratio"].apply(lambda s: 100.0 * (s >= 50).mean()).to_numpy()
+    low, high = wilson((out["share_100"] * out["sets"] / 100).round().astype(int), out["sets"])
+    out["share_100_low"], out["share_100_high"] = low, high
     median = speed.groupby(["robot", "level", "strategy"])["speed"].median().rename("median_speed")
     out = out.join(median, on=["robot", "level", "strategy"])
     order = {s: k for k, s in enumerate(STRATEGIES)}
     out = out.sort_values(["robot", "level", "strategy"], key=lambda c: c.map(order) if c.name == "strategy" else c)
-    return out[["robot", "level", "strategy", "sets", "share_100", "share_50", "mean_sratio", "median_speed"]]
+    return out[["robot", "level", "strategy", "sets", "share_100", "share_100_low", "share_100_high", "share_50",
+                "mean_sratio", "median_speed"]]
+
+
+def wilson(successes, trials, confidence: float = 0.95):
+    """The Wilson score interval of a share, in %: a share of failure sets is a binomial
+    proportion over few sets (8 to 14 a level here), where the normal interval is too narrow."""
+    bounds = [binomtest(int(k), int(n)).proportion_ci(confidence, method="wilson") for k, n in zip(successes, trials)]
+    return (np.array([100.0 * b.low for b in bounds]), np.array([100.0 * b.high for b in bounds]))
 
 
 def speeds(details: list[dict]) -> pd.DataFrame:
