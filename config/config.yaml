@@ -68,13 +68,14 @@ scene:
   start: {x: 0.0, y: 0.0, yaw: 0.0}   # module sizes, degrees
   goal: {x: 16.0, y: 0.0}       # module sizes (1.6 m, the paper's HW task was ~2 m); behind the wall (Fig. 8)
   obstacles:                    # boxes in module sizes: a wall across the direct line to the goal
-    - {x: 10.0, y: 0.0, length: 1.0, width: 6.0, height: 2.0}   # far enough that learning never reaches it
+    - {x: 10.0, y: 0.0, length: 1.0, width: 2.0, height: 2.0}   # far enough that learning never reaches it; 2 wide: calibrated on r and a (issue 18), 6 wide trapped the trees
   bounds: {x: [0.0, 20.0], y: [-10.0, 10.0]}   # where q_rand is drawn: start to just past the goal, room beside the wall; calibrated, see below
 
-# Calibrated (scripts/calibrate_scene.py, docs/REPRODUCTION.md) so that the healthy Lizard and
-# Quadropod reach the goal in 20/20 runs with strategy r: with these bounds, p_random and
-# goal_on_path, 180/180 (Lizard) and 178/180 (Quadropod) runs over three seeds. With x from -4,
-# a sixth of q_rand fell behind the start and grew the tree away from the goal.
+# Calibrated on the baselines only (scripts/calibrate_scene.py, docs/REPRODUCTION.md, "Scene
+# calibration"): the healthy robots with r, and the Lizard's level-1 sets with a. Of the scene's
+# free constants, only the wall's width moved the a runs' success clearly (88 % of the runs with
+# 6 wide, 96 % with 2 wide); goal, bounds, goal_bias and p_random did not, or made it worse.
+# With x from -4, a sixth of q_rand fell behind the start and grew the tree away from the goal.
 rrt:
   k_max: 150                    # paper
   k_extended: null              # a run that misses the goal by k_max goes on up to here (null: 2 x k_max), for the s-ratio at every budget (budget.csv); k_max's results stay as they are

@@ -38,7 +38,7 @@ from modexp.evaluation import STRATEGIES, evaluate
 from modexp.io import InputError, read_json
 from modexp.primitive import Learner
 from modexp.robot import load_robot
-from modexp.rrt_mp import k_extended
+from modexp.rrt_mp import blocked, k_extended
 
 ROOT = Path(__file__).resolve().parents[1]
 PLANNER = ("rrt", "scene", "seed")  # what a variant may change without relearning the primitives
@@ -67,8 +67,12 @@ def runs(config: dict, robot: str, strategy: str, sets: list[tuple], threads: in
     learner = Learner.build(load_robot(robot_path(config, robot)), config, threads)
     try:
         t0 = time.perf_counter()
-        tables = [table for table, _, _ in evaluate(learner, robot, strategy, sets)]
-        return tables, (time.perf_counter() - t0) / sum(len(t) for t in tables)
+        results = evaluate(learner, robot, strategy, sets)
+        seconds = (time.perf_counter() - t0) / sum(len(t) for t, _, _ in results)
+        start = learner.start_pivot()[:2]
+        through = sum(blocked([start] + [step["pivot"] for step in p["steps"]], config["scene"]["obstacles"])
+                      for _, plans, _ in results for p in plans if p["success"])
+        return [t for t, _, _ in results], seconds, through
     finally:
         learner.sim.close()
 
@@ -132,8 +136,13 @@ def main(argv=None) -> int:
     results = Parallel(n_jobs=len(jobs))(delayed(runs)(config, robot, args.strategy, sets, threads)
                                          for robot, sets in jobs.items())
     print(f"variant {json.dumps(variant)}, strategy {args.strategy}")
-    for robot, (tables, seconds) in zip(jobs, results):
+    scene = config["scene"]
+    line = [(scene["start"]["x"], scene["start"]["y"]), (scene["goal"]["x"], scene["goal"]["y"])]
+    print(f"the straight line from start to goal {'crosses' if blocked(line, scene['obstacles']) else 'misses'} the wall")
+    for robot, (tables, seconds, through) in zip(jobs, results):
         print(report(robot, tables, seconds, config["rrt"]))
+        print(f"  plans to the goal whose step ends, joined by straight lines, cross the wall: {through}"
+              f" of {sum(t.success.sum() for t in tables)}")
     return 0
 
 

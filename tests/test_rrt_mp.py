@@ -170,3 +170,13 @@ def test_k_extended_below_k_max_is_refused_in_one_line():
 
     with pytest.raises(ConfigError, match="rrt.k_extended: 5 is below rrt.k_max 150"):
         load_config({"rrt": {"k_extended": 5}})
+
+
+def test_blocked_tells_a_line_through_the_wall_from_one_round_it():
+    from modexp.rrt_mp import blocked
+
+    wall = [{"x": 10.0, "y": 0.0, "length": 1.0, "width": 6.0}]
+    assert blocked([(0, 0), (16, 0)], wall)  # the study's goal is behind the wall
+    assert not blocked([(0, 0), (10, 4), (16, 0)], wall)  # round it
+    assert blocked([(0, 0), (10, 2.5), (16, 0)], wall)  # a corner cut
+    assert not blocked([(0, 0)], wall)

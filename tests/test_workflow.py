@@ -46,7 +46,7 @@ def test_calibration_script_runs_what_the_evaluate_stage_ran(smoke_study):
                          capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 0, run.stderr[-3000:]
     trials = pd.read_csv(smoke_study / "results/trials/quadropod/r/none.csv")
-    line = run.stdout.splitlines()[-1]
+    line = run.stdout.splitlines()[-2]
     assert f"{trials.success.sum()}/{len(trials)} reached by K_max = 8;" in line
     assert f"iterations {trials.iterations.mean():.1f}" in line
     assert f"missed by {trials.distance[~trials.success].round(2).tolist()}" in line  # the runs' own end points
@@ -60,8 +60,9 @@ def test_calibration_script_evaluates_a_strategy_on_chosen_failure_sets(smoke_st
                           "--sets", "none", broken], capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 0, run.stderr[-3000:]
     lines = run.stdout.splitlines()
-    assert "strategy a" in lines[0]
-    for name, line in zip(("none", broken), lines[2:]):
+    assert "strategy a" in lines[0] and lines[1] == "the straight line from start to goal crosses the wall"
+    assert lines[-1].startswith("  plans to the goal whose step ends, joined by straight lines, cross the wall:")
+    for name, line in zip(("none", broken), lines[3:]):
         trials = pd.read_csv(smoke_study / f"results/trials/lizard/a/{name}.csv")
         reached = trials.reached_at.notna().mean()
         assert line.split()[0] == name

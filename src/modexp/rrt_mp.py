@@ -200,6 +200,20 @@ def k_extended(rrt: dict) -> int:
     return rrt.get("k_extended") or 2 * rrt["k_max"]
 
 
+def blocked(points, obstacles, samples: int = 50) -> bool:
+    """Whether the polyline through planar points (module sizes) enters an obstacle's box:
+    the check that the goal lies behind the wall (the straight line from the start does) and
+    that plans go round it (the line through their step ends does not)."""
+    points = np.asarray(points, dtype=float)
+    t = np.linspace(0.0, 1.0, samples)[:, None]
+    line = np.concatenate([a + t * (b - a) for a, b in zip(points[:-1], points[1:])]) if len(points) > 1 else points
+    for ob in obstacles:
+        inside = (np.abs(line[:, 0] - ob["x"]) <= ob["length"] / 2) & (np.abs(line[:, 1] - ob["y"]) <= ob["width"] / 2)
+        if inside.any():
+            return True
+    return False
+
+
 def replay_states(learner: Learner, steps: list[dict], failure: Failure, start: np.ndarray | None = None) -> list:
     """Run a saved plan from the start, primitive after primitive; returns each step's full
     physics states (steps + 1, nstate), its start included: what a robot (or a video) replays."""
