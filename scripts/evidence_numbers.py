@@ -1,0 +1,92 @@
+"""Print the numbers docs/REPRODUCTION.md quotes from a study's tables, as Markdown.
+
+    .venv/bin/python scripts/evidence_numbers.py docs/evidence            # committed tables
+    .venv/bin/python scripts/evidence_numbers.py /path/to/results/tables  # with trials.csv: the extension's cost
+
+Per robot, level and strategy: the share of failure sets at s-ratio 100 % with its 95 % Wilson
+interval over the sets, at K_max and at k_extended; the budget k at which a share first reaches
+70 % (the paper's "more than 70 %" for the Lizard's m); and, where trials.csv is there, what
+the runs past K_max cost in simulations.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from modexp.evaluation import STRATEGIES
+from modexp.sratio import budget_share, wilson
+
+
+def shares(summary: pd.DataFrame, budget: pd.DataFrame) -> str:
+    k_max_share = budget_share(budget)
+    k_ext = int(budget.k.max())
+    rows = [f"| robot | level | strategy | sets | at s-ratio 100 % by K_max [95 % interval] | by k = {k_ext} |"
+            " mean s-ratio | median speed | first k with 70 % of sets at 100 % |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for row in summary.itertuples():
+        line = k_max_share[(k_max_share.robot == row.robot) & (k_max_share.level == row.level)
+                           & (k_max_share.strategy == row.strategy)]
+        at_ext = float(line[line.k == k_ext].percent.iloc[0])
+        reached = line[line.percent >= 70].k
+        rows.append(f"| {row.robot} | {row.level} | {row.strategy} | {row.sets} | {row.share_100:.0f} %"
+                    f" [{row.share_100_low:.0f}-{row.share_100_high:.0f}] | {at_ext:.0f} % | {row.mean_sratio:.1f} |"
+                    f" {row.median_speed:.2f} | {int(reached.min()) if len(reached) else 'not by ' + str(k_ext)} |")
+    return "\n".join(rows)
+
+
+def pooled(budget: pd.DataFrame, robot: str, levels, k_max: int) -> str:
+    """Levels pooled: the share of sets at 100 % over k, with its interval at K_max."""
+    sub = budget[(budget.robot == robot) & budget.level.isin(levels)]
+    lines = []
+    for strategy in STRATEGIES:
+        group = sub[sub.strategy == strategy]
+        by_k = group.groupby("k").sratio.apply(lambda s: (s >= 100).sum())
+        sets = group.groupby("k").size().iloc[0]
+        low, high = wilson([by_k[k_max]], [sets])
+        crossing = by_k[by_k / sets >= 0.7]
+        lines.append(f"- {robot}, levels {min(levels)}-{max(levels)}, {strategy}: {by_k[k_max]} of {sets} sets at 100 %"
+                     f" by K_max ({100 * by_k[k_max] / sets:.0f} %, [{low[0]:.0f}-{high[0]:.0f}]),"
+                     f" {by_k.iloc[-1]} by k = {by_k.index[-1]};"
+                     f" 70 % of sets first at k = {crossing.index[0] if len(crossing) else 'never'}")
+    return "\n".join(lines)
+
+
+def cost(trials: pd.DataFrame) -> str:
+    base, extra = trials.simulations.sum(), trials.extension_simulations.sum()
+    missed = (~trials.success).sum()
+    late = (trials.reached_at.notna() & ~trials.success).sum()
+    return (f"- the extension: {extra:,} simulations past K_max on top of {base:,} up to it (+{100 * extra / base:.0f} %),"
+            f" spent by the {missed} of {len(trials)} runs that missed the goal by K_max; {late} of them reached it later")
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("tables", type=Path, help="folder with summary.csv and budget.csv (and trials.csv)")
+    p.add_argument("--k-max", type=int, default=150)
+    args = p.parse_args(argv)
+    try:
+        summary = pd.read_csv(args.tables / "summary.csv")
+        budget = pd.read_csv(args.tables / "budget.csv")
+    except OSError as err:
+        sys.exit(f"evidence_numbers: {err}")
+    print(shares(summary, budget))
+    print()
+    for robot in sorted(budget.robot.unique()):
+        levels = sorted(level for level in budget[budget.robot == robot].level.unique() if level > 0)
+        print(pooled(budget, robot, levels, args.k_max))
+    if (args.tables / "trials.csv").exists():
+        trials = pd.read_csv(args.tables / "trials.csv")
+        print(cost(trials))
+        healthy = trials[(trials.level == 0) & (trials.strategy == "r")].groupby("robot").success.agg(["sum", "size"])
+        print("- healthy r: " + ", ".join(f"{r} {s}/{n}" for r, (s, n) in healthy.iterrows()))
+    return 0
+
+
+if __name__ == "__main__":
+    np.seterr(all="ignore")
+    raise SystemExit(main())
