@@ -4,8 +4,9 @@ up to rrt.k_extended (the default, 2 x K_max) against k_extended = K_max, side b
     .venv/bin/python benchmarks/budget_extension.py --primitives <study>/results/primitives \
         --configfile config/evidence.yaml --robot lizard --strategy m --sets 2 4 5
 
-Prints the planning time and the simulations of both, and their ratios; asserts that both give
-the same trial rows at K_max.
+Prints the planning time (the best of --repeat alternating rounds, so a loaded machine slows
+both alike) and the simulations of both, and their ratios; asserts that both give the same trial
+rows at K_max.
 """
 
 from __future__ import annotations
@@ -45,6 +46,7 @@ def main(argv=None) -> int:
     p.add_argument("--strategy", choices=STRATEGIES, default="m")
     p.add_argument("--sets", nargs="+", default=["2", "4", "5"])
     p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--repeat", type=int, default=2, help="alternating rounds of both (default 2)")
     args = p.parse_args(argv)
     config = load(ROOT, *args.configfile)
     m = len(load_robot(robot_path(config, args.robot)).modules)
@@ -55,7 +57,13 @@ def main(argv=None) -> int:
         sets.append((failures.parse(name, m), read_json(path, "primitives")))
     k_max = config["rrt"]["k_max"]
     plain = dict(config, rrt=dict(config["rrt"], k_extended=k_max))
-    (short, t_short), (long, t_long) = (timed(c, args.robot, args.strategy, sets, args.threads) for c in (plain, config))
+    times = {"short": [], "long": []}
+    for _ in range(args.repeat):
+        short, seconds = timed(plain, args.robot, args.strategy, sets, args.threads)
+        times["short"].append(seconds)
+        long, seconds = timed(config, args.robot, args.strategy, sets, args.threads)
+        times["long"].append(seconds)
+    t_short, t_long = min(times["short"]), min(times["long"])
     for a, b in zip(short, long):
         assert a[AT_K_MAX].equals(b[AT_K_MAX]), "the extension changed a run at K_max"
     sims_short = sum(t.simulations.sum() for t in short)
