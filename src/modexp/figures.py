@@ -98,29 +98,37 @@ def fig09_speed(speed, png) -> None:
     save(fig, png)
 
 
-def fig10_curves(curves, png) -> None:
-    """% of the B_i failure sets whose s-ratio is at least a threshold, against the threshold."""
-    robots = sorted(curves["robot"].unique())
-    levels = sorted(curves["level"].unique())
+def _level_panels(table, x: str, xlabel: str, ylabel: str, png, legend: str, mark: float | None = None) -> None:
+    """One panel per robot (rows) and level (columns), one line of `percent` against `x` per
+    strategy, B (the sets of that level) in each title: Fig. 10 and its budget version."""
+    robots = sorted(table["robot"].unique())
+    levels = sorted(table["level"].unique())
     fig, axes = plt.subplots(len(robots), len(levels), figsize=(2.8 * len(levels), 2.6 * len(robots)),
                              squeeze=False, sharex=True, sharey=True)
     for row, robot in zip(axes, robots):
         for ax, level in zip(row, levels):
-            sub = curves[(curves.robot == robot) & (curves.level == level)]
+            sub = table[(table.robot == robot) & (table.level == level)]
             for strategy in STRATEGIES:
                 line = sub[sub.strategy == strategy]
                 if len(line):
-                    ax.plot(line.threshold, line.percent, "-o", ms=2.5, color=COLOURS[strategy], label=LABELS[strategy])
+                    ax.plot(line[x], line.percent, "-o", ms=2.5, color=COLOURS[strategy], label=LABELS[strategy])
+            if mark is not None:
+                ax.axvline(mark, color="k", ls="--", lw=0.8)
             sets = int(sub["sets"].max()) if len(sub) else 0
             ax.set_title(f"{robot}, {level} broken (B = {sets})", fontsize=8)
             ax.set_ylim(-3, 103)
             ax.grid(alpha=0.3)
-        row[0].set_ylabel("% of failure sets")
+        row[0].set_ylabel(ylabel)
     for ax in axes[-1]:
-        ax.set_xlabel("s-ratio threshold [%]")
-    axes[0][0].legend(fontsize=7, loc="lower left")
+        ax.set_xlabel(xlabel)
+    axes[0][0].legend(fontsize=7, loc=legend)
     fig.tight_layout()
     save(fig, png)
+
+
+def fig10_curves(curves, png) -> None:
+    """% of the B_i failure sets whose s-ratio is at least a threshold, against the threshold."""
+    _level_panels(curves, "threshold", "s-ratio threshold [%]", "% of failure sets", png, "lower left")
 
 
 def fig10_budget(table, k_max: int, png) -> None:
@@ -128,29 +136,8 @@ def fig10_budget(table, k_max: int, png) -> None:
     comparison of strategies at the paper's K_max is decided by the primitives or the budget."""
     from .sratio import budget_share
 
-    shares = budget_share(table)
-    robots = sorted(shares["robot"].unique())
-    levels = sorted(shares["level"].unique())
-    fig, axes = plt.subplots(len(robots), len(levels), figsize=(2.8 * len(levels), 2.6 * len(robots)),
-                             squeeze=False, sharex=True, sharey=True)
-    for row, robot in zip(axes, robots):
-        for ax, level in zip(row, levels):
-            sub = shares[(shares.robot == robot) & (shares.level == level)]
-            for strategy in STRATEGIES:
-                line = sub[sub.strategy == strategy]
-                if len(line):
-                    ax.plot(line.k, line.percent, "-o", ms=2.5, color=COLOURS[strategy], label=LABELS[strategy])
-            ax.axvline(k_max, color="k", ls="--", lw=0.8)
-            sets = int(sub["sets"].max()) if len(sub) else 0
-            ax.set_title(f"{robot}, {level} broken (B = {sets})", fontsize=8)
-            ax.set_ylim(-3, 103)
-            ax.grid(alpha=0.3)
-        row[0].set_ylabel("% of sets with s-ratio 100 %")
-    for ax in axes[-1]:
-        ax.set_xlabel(f"RRT-MP budget k [iterations] (dashed: K_max = {k_max})")
-    axes[0][0].legend(fontsize=7, loc="lower right")
-    fig.tight_layout()
-    save(fig, png)
+    _level_panels(budget_share(table), "k", f"RRT-MP budget k [iterations] (dashed: K_max = {k_max})",
+                  "% of sets with s-ratio 100 %", png, "lower right", mark=k_max)
 
 
 def _trajectories(ax, primitives, start) -> None:
