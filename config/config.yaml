@@ -109,6 +109,10 @@ reality:
   tau: 30.0                     # s; paper: the distance travelled in 30 s of motion
   iterations: 80                # paper: Fig. 12 shows 80 iterations
   nominal_iterations: 100       # the simulation's best: PSO on the nominal model with the paper's budget
+  nominal_seeds: 3              # NOMINAL_SEEDS_WHY
+  initialise: best              # INIT_WHY
+  ensemble: 10                  # domain randomisation's worlds (apart from the physical robots): one per iteration in turn, the
+                                #   ranking's mean over 10 has a third of one world's spread, for particles x nominal_seeds x 10 rollouts
   seeds: 3                      # physical robots (one perturbation draw each) x PSO seeds, for mean and spread
   reset_time: 10.0              # s per evaluation to stop the robot and put it back at the start by hand
   perturbation:                 # relative spreads (normal), or absolute where a unit is given

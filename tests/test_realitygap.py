@@ -5,10 +5,14 @@ import copy
 import numpy as np
 import pandas as pd
 import pytest
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import validate
 
+from conftest import SCHEMA
 from modexp import realitygap
 from modexp.config import robot_path
 from modexp.primitive import Learner
+from modexp.pso import PSO
 from modexp.robot import load_robot
 
 NONE = {k: 0.0 for k in ("mass", "friction", "kp", "force_limit", "delay", "control_noise", "measurement_noise")}
@@ -17,7 +21,7 @@ NONE = {k: 0.0 for k in ("mass", "friction", "kp", "force_limit", "delay", "cont
 @pytest.fixture(scope="module")
 def small(smoke_config):
     settings = copy.deepcopy(smoke_config)
-    settings["reality"].update(iterations=2, nominal_iterations=2, seeds=2, tau=1.0)
+    settings["reality"].update(iterations=2, nominal_iterations=2, seeds=2, tau=1.0, nominal_seeds=2, ensemble=2)
     return settings
 
 
@@ -49,17 +53,58 @@ def test_without_perturbation_the_physical_robot_measures_what_the_simulation_do
     assert not np.array_equal(nominal, noisy)
 
 
-def test_experiment_table_has_both_runs_per_seed_with_robot_time_and_is_seeded(small):
+@pytest.mark.parametrize("key,value", [("nominal_seeds", 0), ("ensemble", 0), ("initialise", "random"),
+                                       ("nominal_seeds", 1.5)])
+def test_schema_refuses_bad_reality_keys_naming_them(paper_config, key, value):
+    config = copy.deepcopy(paper_config)
+    config["reality"][key] = value
+    with pytest.raises(WorkflowError, match=key):
+        validate(config, str(SCHEMA))
+
+
+def test_the_simulations_best_is_the_best_personal_best_of_all_its_runs(small):
+    local = realitygap.reality_settings(small)
+    learner = Learner.build(load_robot(robot_path(small, "quadropod")), local)
+    nominal = realitygap.TravelledDistance(learner)
+    keys = [np.random.SeedSequence(k) for k in (1, 2)]
+    ranked, best = realitygap.learned_in_simulation([nominal], local, keys, nominal.distance)
+    alone = [realitygap.learned_in_simulation([nominal], local, [k], nominal.distance)[1] for k in keys]
+    scores = nominal.distance(ranked)
+    learner.sim.close()
+    assert len(ranked) == 2 * small["pso"]["particles"]  # every run's personal bests
+    assert best == max(alone) == scores[0] and (np.diff(scores) <= 0).all()
+
+
+def test_the_physical_swarm_starts_at_one_best_or_at_the_best_personal_bests():
+    ranked = np.arange(30.0).reshape(10, 3)[::-1]  # best first
+    one = realitygap.start(ranked, "best", 4)
+    assert np.array_equal(one, ranked[:1])
+    several = realitygap.start(ranked, "personal_bests", 4)
+    assert np.array_equal(several, ranked[:4])
+    lo, hi = np.zeros(3), np.full(3, 30.0)
+    settings = {"inertia": 0.7, "phi1": 1.5, "phi2": 1.5, "vmax": 0.2, "particles": 4}
+    swarm = PSO(lo, hi, settings, np.random.default_rng(0), several)
+    assert np.array_equal(swarm.ask(), several)
+    swarm = PSO(lo, hi, settings, np.random.default_rng(0), one)
+    assert np.array_equal(swarm.ask()[0], ranked[0]) and not np.array_equal(swarm.ask()[1], ranked[1])
+
+
+@pytest.mark.parametrize("initialise", ["best", "personal_bests"])
+def test_experiment_table_has_the_three_runs_per_seed_with_robot_time_and_is_seeded(small, initialise):
+    small = copy.deepcopy(small)
+    small["reality"]["initialise"] = initialise
     robot = load_robot(robot_path(small, "quadropod"))
     table = realitygap.experiment(robot, small)
     again = realitygap.experiment(robot, small, threads=2)
     pd.testing.assert_frame_equal(table, again)
     reality, particles = small["reality"], small["pso"]["particles"]
-    assert len(table) == reality["seeds"] * 2 * reality["iterations"]
-    assert set(table.run) == {"scratch", "initialised"} and set(table.seed) == {0, 1}
+    assert len(table) == reality["seeds"] * 3 * reality["iterations"]
+    assert set(table.run) == set(realitygap.RUNS) and set(table.seed) == {0, 1}
     assert np.allclose(table.robot_minutes, table.iteration * particles * (reality["tau"] + reality["reset_time"]) / 60)
     for _, run in table.groupby(["seed", "run"]):
         assert (np.diff(run.best_cm) >= 0).all()  # the best so far
-    first = table[(table.run == "initialised") & (table.iteration == 1)]
+    first = table[table.run.isin(["initialised", "randomised"]) & (table.iteration == 1)]
     noise_cm = 100 * reality["perturbation"]["measurement_noise"]  # each evaluation is measured anew
     assert (first.best_cm >= first.sim_best_on_robot_cm - 5 * noise_cm).all()  # the simulation's best is a particle
+    sims = table.groupby("run").sim_best_in_simulation_cm.first()
+    assert sims["scratch"] == sims["initialised"] != sims["randomised"]

@@ -208,23 +208,29 @@ def convergence(learned: list[dict], png) -> None:
     save(fig, png)
 
 
+REALITY_RUNS = {"scratch": ("from scratch", "#7f7f7f"),
+                 "initialised": ("initialised from the simulation", "#1f77b4"),
+                 "randomised": ("initialised from the randomised simulation", "#d62728")}
+
+
 def fig12_reality(table, png) -> None:
-    """PSO on the physical robot, (a) from scratch, (b) initialised with the simulation's best:
-    the best measured distance per iteration, mean and range over the seeds, with robot time."""
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
-    minutes = table.groupby("iteration")["robot_minutes"].first()
-    per_iteration = float(minutes.iloc[0])
-    for ax, run, title in zip(axes, ("scratch", "initialised"), ("(a) from scratch", "(b) initialised from the simulation")):
+    """PSO on the physical robot from scratch, initialised with the simulation's best and with
+    the domain-randomised simulation's best: the best measured distance per iteration, mean
+    and range over the seeds on one axis so the curves compare, with robot time on top."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    per_iteration = float(table.groupby("iteration")["robot_minutes"].first().iloc[0])
+    for run, (label, colour) in REALITY_RUNS.items():
         sub = table[table.run == run].pivot_table(index="iteration", columns="seed", values="best_cm")
-        ax.fill_between(sub.index, sub.min(axis=1), sub.max(axis=1), color=COLOURS["a"], alpha=0.25, lw=0,
-                        label=f"range over {sub.shape[1]} seeds")
-        ax.plot(sub.index, sub.mean(axis=1), "-", color=COLOURS["a"], lw=1.6, label="mean")
-        ax.set_title(title, fontsize=9)
-        ax.set_xlabel("PSO iteration")
-        ax.grid(alpha=0.3)
-        top = ax.secondary_xaxis("top", functions=(lambda i: i * per_iteration, lambda t: t / per_iteration))
-        top.set_xlabel("robot time [min]", fontsize=8)
-    axes[0].set_ylabel("best distance in tau [cm]")
-    axes[0].legend(fontsize=7, loc="lower right")
+        if sub.empty:
+            continue
+        ax.fill_between(sub.index, sub.min(axis=1), sub.max(axis=1), color=colour, alpha=0.2, lw=0)
+        ax.plot(sub.index, sub.mean(axis=1), "-", color=colour, lw=1.6, label=label)
+    ax.set_xlabel("PSO iteration")
+    ax.set_ylabel("best distance in tau [cm]")
+    ax.set_title(f"mean and range over {table.seed.nunique()} physical robots", fontsize=9)
+    ax.grid(alpha=0.3)
+    top = ax.secondary_xaxis("top", functions=(lambda i: i * per_iteration, lambda t: t / per_iteration))
+    top.set_xlabel("robot time [min]", fontsize=8)
+    ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
     save(fig, png)

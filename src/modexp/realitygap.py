@@ -5,8 +5,10 @@ learner never sees: each module's mass, each servo's gain and torque limit, the 
 friction drawn around the nominal values, a control delay, noise on every command and on the
 localisation system's measurement of the travelled distance. One seed draws one physical robot.
 The cost is the paper's: the distance travelled in `reality.tau` seconds, here in cm, maximised.
-PSO on the physical robot runs from scratch and initialised with the simulation's best (the
-nominal model's PSO result); on a physical robot every evaluation is one run of tau plus a reset.
+PSO on the physical robot runs from scratch, initialised with the simulation's best (the best of
+`reality.nominal_seeds` PSO runs on the nominal model), and, beyond the paper, initialised with
+the best of as many runs in a domain-randomised simulation (worlds drawn with the same spreads,
+apart from the physical robots); on a physical robot every evaluation is one run of tau plus a reset.
 """
 
 from __future__ import annotations
@@ -82,41 +84,88 @@ class TravelledDistance:
         return np.where(outcome.feasible, travelled, -np.inf)
 
 
-def optimise(robot: TravelledDistance, settings: dict, iterations: int, rng: np.random.Generator, start=None):
-    """PSO maximising the travelled distance; the best measured cost after each iteration."""
-    lo, hi = robot.learner.bounds()
-    swarm = PSO(lo, hi, settings["pso"], rng, start)
-    for _ in range(iterations):
-        swarm.tell(-robot.distance(swarm.ask()))
-    return swarm.best, [-c for c in swarm.history]
+RUNS = ("scratch", "initialised", "randomised")  # from random motions, the nominal best, the randomised best
+
+
+def lockstep(robots: list[TravelledDistance], swarms: list[PSO], iterations: int) -> list[PSO]:
+    """PSO maximising the travelled distance, the swarms together: at iteration t every particle
+    is scored in robots[t % len(robots)], one rollout batch, so a randomised world is the same
+    for all particles of an iteration and the threads get the whole batch."""
+    for t in range(iterations):
+        distance = robots[t % len(robots)].distance(np.concatenate([s.ask() for s in swarms]))
+        for swarm, part in zip(swarms, np.split(distance, len(swarms))):
+            swarm.tell(-part)
+    return swarms
+
+
+def world(model: mujoco.MjModel, perturbation: dict, key: np.random.SeedSequence, settings: dict,
+          threads: int, measured: bool = True) -> TravelledDistance:
+    """One perturbed world from its seed, a physical robot or (measured=False) one of the
+    domain-randomised simulation's worlds, which knows the spreads but measures exactly."""
+    shape, noise = (np.random.default_rng(k) for k in key.spawn(2))
+    learner = Learner.of_model(perturbed(model, perturbation, shape), settings, threads)
+    return TravelledDistance(learner, perturbation if measured else dict(perturbation, measurement_noise=0.0), noise)
+
+
+def learned_in_simulation(robots: list[TravelledDistance], settings: dict, keys, score) -> tuple[np.ndarray, float]:
+    """The simulation's best as a user gets it, simulation time being cheap: PSO with the nominal
+    budget under each seed of `keys` on `robots`, then all runs' final personal bests ranked by
+    `score`, the simulated distance. Returns them best first, and the first one's score."""
+    lo, hi = robots[0].learner.bounds()
+    swarms = [PSO(lo, hi, settings["pso"], np.random.default_rng(key)) for key in keys]
+    lockstep(robots, swarms, settings["reality"]["nominal_iterations"])
+    pbests = np.concatenate([swarm.pbest for swarm in swarms])
+    scores = score(pbests)
+    order = np.argsort(-scores, kind="stable")
+    return pbests[order], float(scores[order[0]])
+
+
+def start(ranked: np.ndarray, initialise: str, particles: int) -> np.ndarray:
+    """The physical swarm's start from the simulation's personal bests, best first: `best`, one
+    particle at the best and the rest random; `personal_bests`, the best `particles` of them."""
+    return ranked[:1] if initialise == "best" else ranked[:particles]
 
 
 def experiment(robot: Robot, settings: dict, threads: int = 1) -> pd.DataFrame:
-    """Fig. 12's table: per seed, PSO on that seed's physical robot from scratch and initialised
-    with the simulation's best, best cost per iteration against evaluations and robot time."""
+    """Fig. 12's table: per seed, PSO on that seed's physical robot from scratch, initialised with
+    the nominal simulation's best and with the domain-randomised simulation's best, the best
+    cost per iteration against evaluations and robot time."""
     reality = settings["reality"]
     local = reality_settings(settings)
     model = compile_model(model_xml(robot, local))
-    nominal = TravelledDistance(Learner.of_model(model, local, threads))
-    best, _ = optimise(nominal, local, reality["nominal_iterations"],
-                       np.random.default_rng(seed_for(settings["seed"], reality["robot"], "reality", "nominal")))
-    in_simulation = float(nominal.distance(best[None])[0])
     particles = settings["pso"]["particles"]
+
+    def key(*keys):
+        return seed_for(settings["seed"], reality["robot"], "reality", *keys)
+
+    seeds = range(reality["nominal_seeds"])
+    nominal = TravelledDistance(Learner.of_model(model, local, threads))
+    worlds = [world(model, reality["perturbation"], key("ensemble", e), local, threads, measured=False)
+              for e in range(reality["ensemble"])]
+    learned = {
+        "initialised": learned_in_simulation([nominal], settings, [key("nominal", k) for k in seeds], nominal.distance),
+        "randomised": learned_in_simulation(worlds, settings, [key("randomised", k) for k in seeds],
+                                            lambda x: np.mean([w.distance(x) for w in worlds], axis=0)),
+    }
+    starts = {"scratch": None} | {run: start(ranked, reality["initialise"], particles) for run, (ranked, _) in learned.items()}
+    lo, hi = nominal.learner.bounds()
     rows = []
     for draw in range(reality["seeds"]):
-        keys = seed_for(settings["seed"], reality["robot"], "reality", draw).spawn(4)
-        world, noise, *runs = (np.random.default_rng(k) for k in keys)
-        physical = Learner.of_model(perturbed(model, reality["perturbation"], world), local, threads)
-        trial = TravelledDistance(physical, reality["perturbation"], noise)
-        on_robot = float(trial.distance(best[None])[0])
-        for run, rng, start in (("scratch", runs[0], None), ("initialised", runs[1], best)):
-            _, history = optimise(trial, local, reality["iterations"], rng, start)
-            for iteration, cost in enumerate(history, start=1):
+        physical_key, *run_keys = key(draw).spawn(1 + len(RUNS))
+        trial = world(model, reality["perturbation"], physical_key, local, threads)
+        bests = np.stack([ranked[0] for ranked, _ in learned.values()])
+        on_robot = dict(zip(learned, trial.distance(bests)))
+        swarms = [PSO(lo, hi, settings["pso"], np.random.default_rng(k), starts[run]) for run, k in zip(RUNS, run_keys)]
+        lockstep([trial], swarms, reality["iterations"])
+        for run, swarm in zip(RUNS, swarms):
+            sim_best = "randomised" if run == "randomised" else "initialised"  # scratch rows: the nominal best
+            for iteration, cost in enumerate(swarm.history, start=1):
                 evaluations = iteration * particles
                 rows.append({"seed": draw, "run": run, "iteration": iteration, "evaluations": evaluations,
                              "robot_minutes": evaluations * (reality["tau"] + reality["reset_time"]) / 60.0,
-                             "best_cm": cost, "sim_best_in_simulation_cm": in_simulation,
-                             "sim_best_on_robot_cm": on_robot})
-        physical.sim.close()
-    nominal.learner.sim.close()
+                             "best_cm": -cost, "sim_best_in_simulation_cm": learned[sim_best][1],
+                             "sim_best_on_robot_cm": float(on_robot[sim_best])})
+        trial.learner.sim.close()
+    for each in (nominal, *worlds):
+        each.learner.sim.close()
     return pd.DataFrame(rows)

@@ -203,6 +203,20 @@ properties:
       tau: {type: number, exclusiveMinimum: 0, default: 30.0}
       iterations: {type: integer, minimum: 1, default: 80}
       nominal_iterations: {type: integer, minimum: 1, default: 100}
+      nominal_seeds:
+        type: integer
+        minimum: 1
+        default: 3
+        description: PSO runs in simulation, nominal and randomised each; the simulation's best is the best of them (NOMINAL_SEEDS_WHY)
+      initialise:
+        enum: [best, personal_bests]
+        default: best
+        description: "the physical swarm's start: one particle at the simulation's best, the rest random, or the simulation runs' best final personal bests, one per particle (INIT_WHY)"
+      ensemble:
+        type: integer
+        minimum: 1
+        default: 10
+        description: perturbed worlds of the domain-randomised simulation, drawn apart from the physical robots; one per PSO iteration in turn, all of them to rank the runs' personal bests
       seeds: {type: integer, minimum: 1, default: 3}
       reset_time: {type: number, minimum: 0, default: 10.0}
       perturbation:
