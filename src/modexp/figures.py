@@ -227,10 +227,10 @@ def fig12_reality(table, png) -> None:
         ax.plot(sub.index, sub.mean(axis=1), "-", color=colour, lw=1.6, label=label)
     ax.set_xlabel("PSO iteration")
     ax.set_ylabel("best distance in tau [cm]")
-    ax.set_title(f"mean and range over {table.seed.nunique()} physical robots", fontsize=9)
     ax.grid(alpha=0.3)
     top = ax.secondary_xaxis("top", functions=(lambda i: i * per_iteration, lambda t: t / per_iteration))
     top.set_xlabel("robot time [min]", fontsize=8)
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(fontsize=7, title_fontsize=7, loc="lower right",
+              title=f"mean and range over {table.seed.nunique()} physical robots")
     fig.tight_layout()
     save(fig, png)
