@@ -7,7 +7,8 @@ at the best or with the nominal runs' best final personal bests. Prints the best
 run at iterations 1, 25, 80 and the last. The swarms of a phase step in lockstep, one rollout batch
 per robot and iteration. --tau shortens the primitives to make it affordable (the stage: 30 s).
 
-  PYTHONPATH=src python benchmarks/fig12_nominal.py --tau 5 --nominal 5 --physical 2
+  PYTHONPATH=src python benchmarks/fig12_nominal.py --tau 2 --nominal 5 --physical 2
+  PYTHONPATH=src python benchmarks/fig12_nominal.py --nominal 1 --first 1 --physical 0 --threads 2
 """
 
 from __future__ import annotations
@@ -45,6 +46,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--tau", type=float, default=None, help="s; default: reality.tau")
     ap.add_argument("--nominal", type=int, default=5, help="nominal PSO seeds")
+    ap.add_argument("--first", type=int, default=0, help="first nominal seed (0: the stage's old one)")
     ap.add_argument("--physical", type=int, default=2, help="physical robots (the stage's draws 0..n-1)")
     ap.add_argument("--iterations", type=int, default=None, help="both budgets, for a quick check")
     ap.add_argument("--threads", type=int, default=1)
@@ -64,7 +66,7 @@ def main() -> None:
     print(f"tau {reality['tau']} s, {settings['pso']['particles']} particles, "
           f"{reality['nominal_iterations']} nominal / {reality['iterations']} physical iterations")
 
-    keys = [("nominal",)] + [("nominal", k) for k in range(1, args.nominal)]  # the stage's old seed first
+    keys = [("nominal", k) if k else ("nominal",) for k in range(args.first, args.first + args.nominal)]
     swarms = lockstep([(nominal, PSO(lo, hi, settings["pso"], np.random.default_rng(
         seed_for(settings["seed"], reality["robot"], "reality", *k)))) for k in keys], local, reality["nominal_iterations"])
     for k, swarm in zip(keys, swarms):
