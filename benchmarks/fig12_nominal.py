@@ -30,9 +30,11 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def lockstep(pairs, settings, iterations):
     """Run (robot, swarm) pairs together for `iterations`; the swarms, each with its history."""
-    for _ in range(iterations):
+    for t in range(1, iterations + 1):
         for robot, swarm in pairs:
             swarm.tell(-robot.distance(swarm.ask()))
+        if t % 10 == 0:  # progress, for runs that take long
+            print(f"  iteration {t}: " + " ".join(f"{-swarm.best_cost:.1f}" for _, swarm in pairs), flush=True)
     return [swarm for _, swarm in pairs]
 
 
