@@ -109,8 +109,12 @@ reality:
   tau: 30.0                     # s; paper: the distance travelled in 30 s of motion
   iterations: 80                # paper: Fig. 12 shows 80 iterations
   nominal_iterations: 100       # the simulation's best: PSO on the nominal model with the paper's budget
-  nominal_seeds: 3              # NOMINAL_SEEDS_WHY
-  initialise: best              # INIT_WHY
+  nominal_seeds: 3              # simulation time is cheap: the simulation's best is the best of 3 PSO runs (and the randomised one of 3);
+                                #   at tau 30 s 1 of 4 runs of this budget ended at half the others (146.6 vs 242-320 cm, issue 19), so
+                                #   3 leave ~2 % for all three poor; the stage with 3 is ~15 min on 2 cores, 4 would be ~17 (REPRODUCTION)
+  initialise: personal_bests    # the physical swarm starts at the simulation runs' 20 best final personal bests (the paper's "best
+                                #   solutions"): every particle at a good motion, each with its own pull, where one particle at the
+                                #   best held the swarm there for 24-36 iterations (issue 19); at tau 2 s both tie (benchmarks/fig12_nominal.py)
   ensemble: 10                  # domain randomisation's worlds (apart from the physical robots): one per iteration in turn, the
                                 #   ranking's mean over 10 has a third of one world's spread, for particles x nominal_seeds x 10 rollouts
   seeds: 3                      # physical robots (one perturbation draw each) x PSO seeds, for mean and spread

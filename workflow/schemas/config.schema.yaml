@@ -207,16 +207,16 @@ properties:
         type: integer
         minimum: 1
         default: 3
-        description: PSO runs in simulation, nominal and randomised each; the simulation's best is the best of them (NOMINAL_SEEDS_WHY)
+        description: "PSO runs in simulation, nominal and randomised each; the simulation's best is the best of them because one PSO run of the nominal budget can end at half what others find (issue 19, 1 of 4 runs at tau 30 s); 3 make all-poor unlikely and keep the stage within 20 minutes on 2 cores"
       initialise:
         enum: [best, personal_bests]
-        default: best
-        description: "the physical swarm's start: one particle at the simulation's best, the rest random, or the simulation runs' best final personal bests, one per particle (INIT_WHY)"
+        default: personal_bests
+        description: "the physical swarm's start: one particle at the simulation's best, the rest random, or the simulation runs' best final personal bests, one per particle; personal_bests by default, the paper's \"best solutions\", since one particle at the best holds the swarm there for tens of iterations (issue 19) and the two tie at tau 2 s"
       ensemble:
         type: integer
         minimum: 1
         default: 10
-        description: perturbed worlds of the domain-randomised simulation, drawn apart from the physical robots; one per PSO iteration in turn, all of them to rank the runs' personal bests
+        description: "perturbed worlds of the domain-randomised simulation, drawn apart from the physical robots; one per PSO iteration in turn, all of them to rank the runs' personal bests"
       seeds: {type: integer, minimum: 1, default: 3}
       reset_time: {type: number, minimum: 0, default: 10.0}
       perturbation:
