@@ -69,8 +69,8 @@ def main() -> None:
           f"{reality['nominal_iterations']} nominal / {reality['iterations']} physical iterations")
 
     keys = [("nominal", k) if k else ("nominal",) for k in range(args.first, args.first + args.nominal)]
-    swarms = lockstep([(nominal, PSO(lo, hi, settings["pso"], np.random.default_rng(
-        seed_for(settings["seed"], reality["robot"], "reality", *k)))) for k in keys], local, reality["nominal_iterations"])
+    rngs = [np.random.default_rng(seed_for(settings["seed"], reality["robot"], "reality", *k)) for k in keys]
+    swarms = lockstep([(nominal, PSO(lo, hi, settings["pso"], rng)) for rng in rngs], local, reality["nominal_iterations"])
     for k, swarm in zip(keys, swarms):
         report(f"nominal seed {k[1:] or 'old'}", swarm, marks)
     finals = np.array([-s.best_cost for s in swarms])
@@ -82,7 +82,8 @@ def main() -> None:
                                            seed_for(settings["seed"], reality["robot"], "reality", draw).spawn(4))
         learner = Learner.of_model(realitygap.perturbed(model, reality["perturbation"], world), local, args.threads)
         physical.append((realitygap.TravelledDistance(learner, reality["perturbation"], noise), scratch, init))
-    runs = lockstep([(p, PSO(lo, hi, settings["pso"], rng)) for p, rng, _ in physical], local, reality["nominal_iterations"])
+    runs = lockstep([(p, PSO(lo, hi, settings["pso"], rng)) for p, rng, _ in physical], local,
+                    reality["nominal_iterations"])
     for draw, swarm in enumerate(runs):
         report(f"physical {draw} scratch", swarm, marks)
 

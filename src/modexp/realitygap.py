@@ -14,6 +14,7 @@ apart from the physical robots); on a physical robot every evaluation is one run
 from __future__ import annotations
 
 import copy
+import logging
 from dataclasses import dataclass
 
 import mujoco
@@ -27,6 +28,7 @@ from .pso import PSO
 from .robot import Robot
 
 CM = 100.0  # cm per m: the paper gives Fig. 12 in cm
+log = logging.getLogger("modexp")
 
 
 def reality_settings(settings: dict) -> dict:
@@ -147,13 +149,16 @@ def experiment(robot: Robot, settings: dict, threads: int = 1) -> pd.DataFrame:
         "randomised": learned_in_simulation(worlds, settings, [key("randomised", k) for k in seeds],
                                             lambda x: np.mean([w.distance(x) for w in worlds], axis=0)),
     }
-    starts = {"scratch": None} | {run: start(ranked, reality["initialise"], particles) for run, (ranked, _) in learned.items()}
+    starts = {run: start(ranked, reality["initialise"], particles) for run, (ranked, _) in learned.items()}
+    starts["scratch"] = None
+    for run, (_, score) in learned.items():  # the stage takes minutes: say where it is
+        log.info("realitygap: the %s run's simulation's best travels %.1f cm in simulation", run, score)
+    bests = np.stack([ranked[0] for ranked, _ in learned.values()])
     lo, hi = nominal.learner.bounds()
     rows = []
     for draw in range(reality["seeds"]):
         physical_key, *run_keys = key(draw).spawn(1 + len(RUNS))
         trial = world(model, reality["perturbation"], physical_key, local, threads)
-        bests = np.stack([ranked[0] for ranked, _ in learned.values()])
         on_robot = dict(zip(learned, trial.distance(bests)))
         swarms = [PSO(lo, hi, settings["pso"], np.random.default_rng(k), starts[run]) for run, k in zip(RUNS, run_keys)]
         lockstep([trial], swarms, reality["iterations"])
@@ -166,6 +171,8 @@ def experiment(robot: Robot, settings: dict, threads: int = 1) -> pd.DataFrame:
                              "best_cm": -cost, "sim_best_in_simulation_cm": learned[sim_best][1],
                              "sim_best_on_robot_cm": float(on_robot[sim_best])})
         trial.learner.sim.close()
+        log.info("realitygap: physical robot %d: %s cm", draw,
+                 ", ".join(f"{run} {-swarm.best_cost:.1f}" for run, swarm in zip(RUNS, swarms)))
     for each in (nominal, *worlds):
         each.learner.sim.close()
     return pd.DataFrame(rows)
