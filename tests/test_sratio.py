@@ -50,6 +50,8 @@ def test_summary_shares_and_median_speed():
     assert summary.loc[(1, "r"), "mean_sratio"] == pytest.approx(43.75)
     assert summary.loc[(1, "r"), "median_speed"] == 2.0
     assert summary.loc[(1, "a"), "share_100"] == 75.0
+    # Wilson interval of 3 of 4 sets: (0.75 + z^2/8 -+ z sqrt(0.75 * 0.25 / 4 + z^2/64)) / (1 + z^2/4)
+    assert summary.loc[(1, "a"), ["share_100_low", "share_100_high"]].tolist() == pytest.approx([30.06, 95.44], abs=0.01)
     assert list(summary.loc[1].index) == ["r", "a"]  # the paper's order, not the alphabet's
 
 
@@ -59,3 +61,17 @@ def test_speeds_count_infeasible_primitives_as_zero():
         {"name": "task2", "displacement": 9.0, "feasible": False}]}]
     speed = sratio.speeds(details)
     assert speed["speed"].tolist() == [2.5, 0.0] and speed["level"].tolist() == [2, 2]
+
+
+def test_budget_counts_the_runs_that_reached_the_goal_by_each_k():
+    trials = pd.DataFrame({
+        "robot": "lizard", "strategy": "m", "broken": "3", "level": 1, "run": range(4),
+        "success": [True, True, False, False], "iterations": [30, 140, 150, 150],
+        "reached_at": pd.array([30, 140, 260, None], dtype="Int64")})
+    table = sratio.budget(trials, 150, 300)
+    assert sratio.budgets(150, 300) == [25, 50, 75, 100, 125, 150, 175, 200, 225, 250, 275, 300]
+    by_k = table.set_index("k")["sratio"]
+    assert by_k[25] == 0 and by_k[50] == 25 and by_k[150] == 50 and by_k[250] == 50 and by_k[275] == 75
+    assert by_k[150] == sratio.sratio(trials)["sratio"].iloc[0]  # the paper's s-ratio at K_max
+    shares = sratio.budget_share(pd.concat([table, table.assign(broken="4", sratio=100.0)]))
+    assert shares.set_index("k").loc[150, "percent"] == 50 and shares.set_index("k").loc[25, "sets"] == 2

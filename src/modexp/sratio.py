@@ -5,11 +5,13 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from scipy.stats import binomtest
 
 from . import failure
 from .evaluation import STRATEGIES
 
 THRESHOLDS = np.arange(0, 101, 5)
+BUDGET_STEP = 25  # iterations between the budgets of budget.csv
 
 
 def sratio(trials: pd.DataFrame) -> pd.DataFrame:
@@ -40,11 +42,21 @@ def summary(table: pd.DataFrame, speed: pd.DataFrame) -> pd.DataFrame:
     out = grouped.agg(sets=("sratio", "size"), mean_sratio=("sratio", "mean")).reset_index()
     out["share_100"] = grouped["sratio"].apply(lambda s: 100.0 * (s >= 100).mean()).to_numpy()
     out["share_50"] = grouped["sratio"].apply(lambda s: 100.0 * (s >= 50).mean()).to_numpy()
+    low, high = wilson((out["share_100"] * out["sets"] / 100).round().astype(int), out["sets"])
+    out["share_100_low"], out["share_100_high"] = low, high
     median = speed.groupby(["robot", "level", "strategy"])["speed"].median().rename("median_speed")
     out = out.join(median, on=["robot", "level", "strategy"])
     order = {s: k for k, s in enumerate(STRATEGIES)}
     out = out.sort_values(["robot", "level", "strategy"], key=lambda c: c.map(order) if c.name == "strategy" else c)
-    return out[["robot", "level", "strategy", "sets", "share_100", "share_50", "mean_sratio", "median_speed"]]
+    return out[["robot", "level", "strategy", "sets", "share_100", "share_100_low", "share_100_high", "share_50",
+                "mean_sratio", "median_speed"]]
+
+
+def wilson(successes, trials, confidence: float = 0.95):
+    """The Wilson score interval of a share, in %: a share of failure sets is a binomial
+    proportion over few sets (8 to 14 a level here), where the normal interval is too narrow."""
+    bounds = [binomtest(int(k), int(n)).proportion_ci(confidence, method="wilson") for k, n in zip(successes, trials)]
+    return (np.array([100.0 * b.low for b in bounds]), np.array([100.0 * b.high for b in bounds]))
 
 
 def speeds(details: list[dict]) -> pd.DataFrame:
@@ -57,3 +69,27 @@ def speeds(details: list[dict]) -> pd.DataFrame:
                          "level": failure.level(d["broken"]),
                          "primitive": p["name"], "speed": p["displacement"] if p["feasible"] else 0.0})
     return pd.DataFrame(rows, columns=["robot", "strategy", "broken", "level", "primitive", "speed"])
+
+
+def budgets(k_max: int, k_extended: int) -> list[int]:
+    """The budgets k of budget.csv: every BUDGET_STEP iterations, K_max and k_extended."""
+    return sorted({*range(BUDGET_STEP, k_extended + 1, BUDGET_STEP), k_max, k_extended})
+
+
+def budget(trials: pd.DataFrame, k_max: int, k_extended: int) -> pd.DataFrame:
+    """The s-ratio of each robot, failure set and strategy had RRT-MP stopped after k
+    iterations, for every budget k up to k_extended: the runs that reached the goal by k.
+    At k = K_max it is sratio.csv's."""
+    keys = ["robot", "level", "broken", "strategy"]
+    reached = trials["reached_at"].astype("Float64").fillna(np.inf).to_numpy(dtype=float)
+    frames = []
+    for k in budgets(k_max, k_extended):
+        by_k = trials[keys].assign(k=k, sratio=100.0 * (reached <= k))
+        frames.append(by_k.groupby(keys + ["k"], sort=True)["sratio"].mean().reset_index())
+    return pd.concat(frames).sort_values(keys + ["k"], ignore_index=True)
+
+
+def budget_share(table: pd.DataFrame) -> pd.DataFrame:
+    """Per robot, level, strategy and budget k: the % of failure sets whose s-ratio is 100 %."""
+    grouped = table.groupby(["robot", "level", "strategy", "k"], sort=True)["sratio"]
+    return grouped.agg(sets="size", percent=lambda s: 100.0 * (s >= 100).mean()).reset_index()
