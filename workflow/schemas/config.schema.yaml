@@ -227,14 +227,17 @@ properties:
         default: {}
     default: {}
   reality:
-    description: "Fig. 12 (Sec. V-B): PSO on the physical robot, a perturbed simulation, from scratch and from the simulation's best"
+    description: "Fig. 12 (Sec. V-B): PSO on the physical robot, a perturbed simulation, from scratch, from the simulation's best and (beyond the paper) from a domain-randomised simulation's best"
     type: object
     additionalProperties: false
     properties:
       robot: {$ref: "#/definitions/name", default: quadropod, description: "the physical robot (the paper's hardware robot in Fig. 13; which one Fig. 12 used is not said)"}
       tau: {type: number, exclusiveMinimum: 0, default: 30.0, description: "seconds of motion whose travelled distance is the cost (paper: 30)"}
       iterations: {type: integer, minimum: 1, default: 80, description: "PSO iterations on the physical robot (paper: Fig. 12 shows 80)"}
-      nominal_iterations: {type: integer, minimum: 1, default: 100, description: "PSO iterations on the nominal model for the simulation's best (the paper's budget)"}
+      nominal_iterations: {type: integer, minimum: 1, default: 100, description: "PSO iterations of each simulation run for the simulation's best (the paper's budget)"}
+      nominal_seeds: {type: integer, minimum: 1, default: 3, description: "PSO runs in simulation, nominal and randomised each; the simulation's best is the best of them, as one run can end at half what others find (issue 19: 1 of 4 runs at tau 30 s); 3 make all three poor unlikely (~2 %) and keep the stage within 20 minutes on 2 cores"}
+      initialise: {enum: [best, personal_bests], default: personal_bests, description: "the physical swarm's start: personal_bests, the simulation runs' best final personal bests, one per particle (the paper's \"best solutions\"); best, one particle at the simulation's best and the rest random, which held the swarm there for 24-36 iterations (issue 19); the two tie at tau 2 s"}
+      ensemble: {type: integer, minimum: 1, default: 10, description: "perturbed worlds of the domain-randomised simulation, drawn apart from the physical robots: each PSO iteration runs in one in turn, and the runs' personal bests are ranked by their mean over all"}
       seeds: {type: integer, minimum: 1, default: 3, description: "physical robots (one perturbation draw each) x PSO seeds, for mean and spread"}
       reset_time: {type: number, minimum: 0, default: 10.0, description: "seconds per evaluation to stop the robot and put it back by hand (the robot-time axis)"}
       perturbation:
