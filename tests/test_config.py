@@ -10,7 +10,7 @@ from snakemake.utils import validate
 
 from modexp.config import ConfigError, check, load, robot_path
 
-from conftest import ROOT, SCHEMA
+from conftest import ROOT, SCHEMA, load_config
 
 
 def test_paper_config_has_the_papers_numbers(paper_config):
@@ -178,3 +178,11 @@ def test_a_robot_in_no_folder_is_named_with_the_folders_tried(tmp_path):
     folder = own_robots(tmp_path, snake6=SNAKE6)
     with pytest.raises(ConfigError, match=f"robot 'eel': no robot file eel.yaml in {folder} or {ROOT / 'config/robots'}"):
         load(ROOT, {"robot_dir": str(folder), "robots": ["eel"]})
+
+
+def test_a_sample_list_needs_one_entry_per_level():
+    from modexp.config import ConfigError
+
+    with pytest.raises(ConfigError, match="failures.sample: 2 entries for 4 levels"):
+        load_config({"failures": {"sample": [None, 8]}})
+    assert load_config("evidence.yaml")["failures"]["sample"] == [None, None, 8, 8]

@@ -31,3 +31,12 @@ def test_sample_is_seeded_and_keeps_every_level():
     assert a == failure.failure_sets(14, [0, 1, 2, 3], sample=2, seed=5)
     assert [failure.level(n) for n in a] == [0, 1, 1, 2, 2, 3, 3]
     assert a != failure.failure_sets(14, [0, 1, 2, 3], sample=2, seed=6)
+
+
+def test_a_sample_per_level_keeps_the_small_levels_whole():
+    """config/evidence.yaml: every level-0 and level-1 set, 8 seeded sets at levels 2 and 3."""
+    sets = failure.failure_sets(14, [0, 1, 2, 3], sample=[None, None, 8, 8], seed=2015)
+    levels = [failure.level(n) for n in sets]
+    assert [levels.count(i) for i in range(4)] == [1, 14, 8, 8]
+    same_draw = failure.failure_sets(14, [2, 3], sample=8, seed=2015)  # the same seeded draw per level
+    assert sets[15:] == same_draw
