@@ -113,7 +113,7 @@ def _level_panels(table, x: str, xlabel: str, ylabel: str, png, legend: str, mar
                 if len(line):
                     ax.plot(line[x], line.percent, "-o", ms=2.5, color=COLOURS[strategy], label=LABELS[strategy])
             if mark is not None:
-                ax.axvline(mark, color="k", ls="--", lw=0.8)
+                ax.axvline(mark, color="k", ls="--", lw=0.8, label=f"K_max = {mark:g}")
             sets = int(sub["sets"].max()) if len(sub) else 0
             ax.set_title(f"{robot}, {level} broken (B = {sets})", fontsize=8)
             ax.set_ylim(-3, 103)
@@ -136,8 +136,8 @@ def fig10_budget(table, k_max: int, png) -> None:
     comparison of strategies at the paper's K_max is decided by the primitives or the budget."""
     from .sratio import budget_share
 
-    _level_panels(budget_share(table), "k", f"RRT-MP budget k [iterations] (dashed: K_max = {k_max})",
-                  "% of sets with s-ratio 100 %", png, "lower right", mark=k_max)
+    _level_panels(budget_share(table), "k", "RRT-MP budget k [iterations]", "% of sets with s-ratio 100 %", png,
+                  "lower right", mark=k_max)
 
 
 def _trajectories(ax, primitives, start) -> None:
