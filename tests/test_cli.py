@@ -106,3 +106,17 @@ def test_corrupted_model_file_is_named_with_the_way_out(tmp_path, smoke_config):
     assert run.returncode == 2 and "Traceback" not in run.stderr
     assert f"{model}: not a MuJoCo model" in run.stderr and "remove it and rerun Snakemake" in run.stderr
     assert not (tmp_path / "p.json").exists()
+
+
+def test_config_check_runs_in_a_work_directory_outside_the_checkout(tmp_path):
+    """`modexp config` in a study's own folder (snakemake -d): the overlay and its robot folder
+    there, the workflow's config/config.yaml from the checkout."""
+    (tmp_path / "mine").mkdir()
+    (tmp_path / "mine/eel3.yaml").write_text(yaml.safe_dump({"name": "Eel3", "modules": [
+        {"index": 0, "hinge": "pitch"}, {"index": 1, "parent": 0, "face": "front", "hinge": "yaw"},
+        {"index": 2, "parent": 1, "face": "front", "hinge": "pitch"}]}))
+    (tmp_path / "over.yaml").write_text("robot_dir: mine\nrobots: [eel3]\nfailures: {levels: [0, 1]}\n")
+    run = subprocess.run([sys.executable, "-m", "modexp", "config", "over.yaml"], capture_output=True, text=True,
+                         cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert "robots ['eel3']" in run.stdout

@@ -239,7 +239,10 @@ def cmd_config(args) -> None:
     """Check config files as the workflow reads them, with the file, line or key in one line."""
     from .config import load
 
-    config = load(Path.cwd(), *[Path(f).resolve() for f in args.files])
+    # the workflow's root: the working directory when it is a checkout, else the checkout this
+    # package runs from (a study run with -d elsewhere checks its overlays there too)
+    root = Path.cwd() if (Path.cwd() / "config/config.yaml").exists() else Path(__file__).resolve().parents[2]
+    config = load(root, *[Path(f).resolve() for f in args.files])
     print(f"config OK: robots {config['robots']}, failure levels {config['failures']['levels']}")
 
 
