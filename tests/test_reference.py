@@ -49,11 +49,11 @@ def test_the_readme_is_short_and_shows_the_pictures():
     readme = (ROOT / "README.md").read_text()
     assert len(readme.splitlines()) <= 150
     assert "](docs/evidence/fig10.png)" in readme and "](docs/images/plan.gif)" in readme
+    assert (ROOT / "docs/evidence/fig10.png").stat().st_size and (ROOT / "docs/images/plan.gif").stat().st_size
 
 
-def test_every_link_of_the_readme_and_the_docs_leads_to_a_file():
-    """Links, not pictures: the pictures are results that a study commits."""
+def test_every_link_and_picture_of_the_readme_and_the_docs_leads_to_a_file():
     for page in [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]:
-        for target in re.findall(r"(?<!!)\[[^\]]*\]\(([^)#\s]+)(?:#[^)]*)?\)", page.read_text()):
+        for target in re.findall(r"\[[^\]]*\]\(([^)#\s]+)(?:#[^)]*)?\)", page.read_text()):
             if "://" not in target:
                 assert (page.parent / target).exists(), f"{page.relative_to(ROOT)}: {target}"
