@@ -16,16 +16,14 @@ import time
 from pathlib import Path
 
 from modexp import failure as failures
-from modexp.config import load, robot_path
-from modexp.evaluation import STRATEGIES, evaluate
+from modexp.config import load, primitives_path, robot_path
+from modexp.evaluation import AT_K_MAX, STRATEGIES, evaluate
 from modexp.io import read_json
 from modexp.primitive import Learner
 from modexp.robot import load_robot
 from modexp.rrt_mp import k_extended
 
 ROOT = Path(__file__).resolve().parents[1]
-KIND = {"r": "predefined", "a": "adapted", "m": "taskbased"}
-AT_K_MAX = ["success", "iterations", "tree_size", "plan_length", "distance", "simulations", "cache_hits"]
 
 
 def timed(config, robot, strategy, sets, threads):
@@ -50,11 +48,8 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     config = load(ROOT, *args.configfile)
     m = len(load_robot(robot_path(config, args.robot)).modules)
-    folder = Path(args.primitives) / args.robot
-    sets = []
-    for name in args.sets:
-        path = folder / "predefined.json" if args.strategy == "r" else folder / KIND[args.strategy] / f"{name}.json"
-        sets.append((failures.parse(name, m), read_json(path, "primitives")))
+    sets = [(failures.parse(name, m), read_json(Path(primitives_path(args.primitives, args.robot, args.strategy, name)),
+                                                 "primitives")) for name in args.sets]
     k_max = config["rrt"]["k_max"]
     plain = dict(config, rrt=dict(config["rrt"], k_extended=k_max))
     times = {"short": [], "long": []}

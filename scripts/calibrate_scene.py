@@ -33,7 +33,7 @@ from joblib import Parallel, delayed
 from snakemake.exceptions import WorkflowError
 
 from modexp import failure as failures
-from modexp.config import ConfigError, load, robot_path
+from modexp.config import KIND, ConfigError, load, primitives_path, robot_path
 from modexp.evaluation import STRATEGIES, evaluate
 from modexp.io import InputError, read_json
 from modexp.primitive import Learner
@@ -42,18 +42,9 @@ from modexp.rrt_mp import blocked, k_extended
 
 ROOT = Path(__file__).resolve().parents[1]
 PLANNER = ("rrt", "scene", "seed")  # what a variant may change without relearning the primitives
-KIND = {"r": "predefined", "a": "adapted", "m": "taskbased"}
-
-
-def primitives_path(folder: Path, robot: str, strategy: str, broken: str) -> Path:
-    """Where the workflow keeps a strategy's primitives (as in workflow/rules/common.smk)."""
-    if strategy == "r":
-        return folder / robot / "predefined.json"
-    return folder / robot / KIND[strategy] / f"{broken}.json"
-
 
 def read_primitives(folder: Path, robot: str, strategy: str, broken: str) -> dict:
-    path = primitives_path(folder, robot, strategy, broken)
+    path = Path(primitives_path(folder, robot, strategy, broken))
     made = read_json(path, "primitives")
     wanted = "none" if strategy == "r" else broken
     if made.get("robot") != robot or made.get("kind") != KIND[strategy] or made.get("failure") != wanted:

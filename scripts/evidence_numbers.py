@@ -15,7 +15,6 @@ import argparse
 import sys
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from modexp.evaluation import STRATEGIES
@@ -23,14 +22,13 @@ from modexp.sratio import budget_share, wilson
 
 
 def shares(summary: pd.DataFrame, budget: pd.DataFrame) -> str:
-    k_max_share = budget_share(budget)
+    by_k = budget_share(budget)
     k_ext = int(budget.k.max())
     rows = [f"| robot | level | strategy | sets | at s-ratio 100 % by K_max [95 % interval] | by k = {k_ext} |"
             " mean s-ratio | median speed | first k with 70 % of sets at 100 % |",
             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for row in summary.itertuples():
-        line = k_max_share[(k_max_share.robot == row.robot) & (k_max_share.level == row.level)
-                           & (k_max_share.strategy == row.strategy)]
+        line = by_k[(by_k.robot == row.robot) & (by_k.level == row.level) & (by_k.strategy == row.strategy)]
         at_ext = float(line[line.k == k_ext].percent.iloc[0])
         reached = line[line.percent >= 70].k
         rows.append(f"| {row.robot} | {row.level} | {row.strategy} | {row.sets} | {row.share_100:.0f} %"
@@ -41,17 +39,18 @@ def shares(summary: pd.DataFrame, budget: pd.DataFrame) -> str:
 
 def pooled(budget: pd.DataFrame, robot: str, levels, k_max: int) -> str:
     """Levels pooled: the share of sets at 100 % over k, with its interval at K_max."""
-    sub = budget[(budget.robot == robot) & budget.level.isin(levels)]
+    sub = budget[(budget.robot == robot) & budget.level.isin(levels)].assign(level=0)  # one pooled level
+    shares = budget_share(sub)
     lines = []
     for strategy in STRATEGIES:
-        group = sub[sub.strategy == strategy]
-        by_k = group.groupby("k").sratio.apply(lambda s: (s >= 100).sum())
-        sets = group.groupby("k").size().iloc[0]
-        low, high = wilson([by_k[k_max]], [sets])
-        crossing = by_k[by_k / sets >= 0.7]
-        lines.append(f"- {robot}, levels {min(levels)}-{max(levels)}, {strategy}: {by_k[k_max]} of {sets} sets at 100 %"
-                     f" by K_max ({100 * by_k[k_max] / sets:.0f} %, [{low[0]:.0f}-{high[0]:.0f}]),"
-                     f" {by_k.iloc[-1]} by k = {by_k.index[-1]};"
+        line = shares[shares.strategy == strategy].set_index("k")
+        sets = int(line.sets.iloc[0])
+        full = (line.percent * sets / 100).round().astype(int)
+        low, high = wilson([full[k_max]], [sets])
+        crossing = line[line.percent >= 70]
+        lines.append(f"- {robot}, levels {min(levels)}-{max(levels)}, {strategy}: {full[k_max]} of {sets} sets at 100 %"
+                     f" by K_max ({100 * full[k_max] / sets:.0f} %, [{low[0]:.0f}-{high[0]:.0f}]),"
+                     f" {full.iloc[-1]} by k = {full.index[-1]};"
                      f" 70 % of sets first at k = {crossing.index[0] if len(crossing) else 'never'}")
     return "\n".join(lines)
 
@@ -88,5 +87,4 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    np.seterr(all="ignore")
     raise SystemExit(main())

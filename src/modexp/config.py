@@ -56,6 +56,17 @@ def follow_robots(config: dict, overlays: dict) -> None:
         config["gallery"] = []
 
 
+KIND = {"r": "predefined", "a": "adapted", "m": "taskbased"}  # the primitives each strategy plans with
+
+
+def primitives_path(folder, robot: str, strategy: str, broken: str) -> str:
+    """Where a study keeps a strategy's primitives, under its primitives `folder`: r, the
+    healthy predefined ones; a, those adapted to the failure; m, the task-based ones for it."""
+    if strategy == "r":
+        return f"{folder}/{robot}/predefined.json"
+    return f"{folder}/{robot}/{KIND[strategy]}/{broken}.json"
+
+
 def study_robots(config: dict) -> list[str]:
     """Every robot the workflow touches: the failure study's and the gallery's (Fig. 7).
     Fig. 8 examples and Fig. 11 rows follow the failure study: those of other robots are

@@ -25,6 +25,7 @@ STRATEGIES = ("r", "a", "m")
 # extension_simulations come from the same run continued up to rrt.k_extended
 TRIAL_COLUMNS = ["robot", "strategy", "broken", "level", "run", "seed", "success", "iterations", "tree_size",
                  "plan_length", "distance", "simulations", "cache_hits", "reached_at", "extension_simulations"]
+AT_K_MAX = TRIAL_COLUMNS[:TRIAL_COLUMNS.index("reached_at")]
 
 
 def execute(learner: Learner, primitives_json: dict, failure: Failure) -> list[dict]:

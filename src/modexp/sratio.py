@@ -40,9 +40,10 @@ def summary(table: pd.DataFrame, speed: pd.DataFrame) -> pd.DataFrame:
     median primitive speed."""
     grouped = table.groupby(["robot", "level", "strategy"], sort=True)
     out = grouped.agg(sets=("sratio", "size"), mean_sratio=("sratio", "mean")).reset_index()
-    out["share_100"] = grouped["sratio"].apply(lambda s: 100.0 * (s >= 100).mean()).to_numpy()
+    full = grouped["sratio"].apply(lambda s: int((s >= 100).sum())).to_numpy()
+    out["share_100"] = 100.0 * full / out["sets"]
     out["share_50"] = grouped["sratio"].apply(lambda s: 100.0 * (s >= 50).mean()).to_numpy()
-    low, high = wilson((out["share_100"] * out["sets"] / 100).round().astype(int), out["sets"])
+    low, high = wilson(full, out["sets"])
     out["share_100_low"], out["share_100_high"] = low, high
     median = speed.groupby(["robot", "level", "strategy"])["speed"].median().rename("median_speed")
     out = out.join(median, on=["robot", "level", "strategy"])

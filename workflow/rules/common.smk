@@ -4,8 +4,8 @@ import sys
 
 from snakemake.utils import validate
 
-from modexp.config import (SCHEMA, ConfigError, check, follow_robots, resolve_robot_dirs, robot_path, schema_problem,
-                           study_robots, study_sets)
+from modexp.config import (SCHEMA, ConfigError, check, follow_robots, primitives_path, resolve_robot_dirs, robot_path,
+                           schema_problem, study_robots, study_sets)
 from modexp.provenance import code_hash
 
 if problem := schema_problem(config, os.path.join(workflow.basedir, SCHEMA)):
@@ -83,11 +83,7 @@ def per_set(pattern, strategies=("r", "a", "m")):
 
 
 def primitives_file(robot, strategy, broken):
-    """r: the healthy predefined primitives; a: adapted to the failure; m: task-based for it."""
-    if strategy == "r":
-        return f"results/primitives/{robot}/predefined.json"
-    kind = {"a": "adapted", "m": "taskbased"}[strategy]
-    return f"results/primitives/{robot}/{kind}/{broken}.json"
+    return primitives_path("results/primitives", robot, strategy, broken)
 
 
 def strategy_primitives(wildcards):
