@@ -1,36 +1,44 @@
 # The two commands of the README: `make study` and `make test`. Each creates the virtual
-# environment on first use and installs modexp with everything it needs.
+# environment on first use and installs modexp with everything it needs, at the exact versions
+# of constraints.txt (pyproject.toml keeps the ranges; the install reruns when either changes).
 #   make study CONFIG="config/quick.yaml my.yaml"   overlays, checked first (file and line named)
 #   make study CORES=4                              limit the cores (default: every core)
 #   make test EXTRAS=warp                           with optional dependencies (pyproject.toml), e.g. MuJoCo Warp
 #   make docs                                       regenerate docs/configuration.md from the schema
+#   make clean                                      delete results/ and .snakemake: names them (files, size)
+#                                                   and asks; without a terminal (CI, scripts) it deletes
+#                                                   only with FORCE=1, and otherwise refuses
 PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
 CORES ?= all
 EXTRAS ?=
+FORCE ?=
+LOCK := constraints.txt
 comma := ,
 # one stamp per set of extras, so `make test EXTRAS=warp` installs the extra into an existing .venv
 STAMP := $(BIN)/.installed$(if $(strip $(EXTRAS)),-$(subst $(comma),-,$(strip $(EXTRAS))))
 CONFIG ?=
 CONFIGFILES = $(if $(strip $(CONFIG)),--configfile $(CONFIG))
-# A run killed by a signal or a power loss leaves Snakemake's lock behind: removed when no
-# Snakemake runs in this directory (scripts/unlock_if_idle.py).
+# A run killed by a signal or a power loss leaves Snakemake's lock behind: removed only when its
+# holder is provably dead, never when it ran on another host (scripts/unlock_if_idle.py, whose
+# --run records each run's host, pid and start time in .snakemake/modexp-run.json).
 RECOVER = $(BIN)/modexp config $(CONFIG) && $(BIN)/python scripts/unlock_if_idle.py $(CONFIG)
+RUN = $(BIN)/python scripts/unlock_if_idle.py --run
 
 .PHONY: install study quick smoke test docs clean
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml $(LOCK)
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e .$(if $(strip $(EXTRAS)),'[$(strip $(EXTRAS))]')
+	$(BIN)/python -m pip install --quiet --upgrade -c $(LOCK) pip
+	$(BIN)/python -m pip install --quiet -c $(LOCK) -e .$(if $(strip $(EXTRAS)),'[$(strip $(EXTRAS))]')
 	touch $@
 
 install: $(STAMP)
 
 study: install          ## the paper's full study (config/config.yaml and the CONFIG overlays)
 	$(RECOVER)
-	$(BIN)/snakemake --cores $(CORES) $(CONFIGFILES)
+	$(RUN) $(BIN)/snakemake --cores $(CORES) $(CONFIGFILES)
 
 quick: override CONFIG := config/quick.yaml $(CONFIG)
 quick: study            ## the quick study, about 35 minutes on 2 cores
@@ -44,5 +52,16 @@ test: install           ## the test suite
 docs: install           ## docs/configuration.md, generated from the config schema's descriptions
 	$(BIN)/python -m modexp.reference
 
-clean:
-	rm -rf results .snakemake
+clean:                  ## results/ and .snakemake (a finished study: asks first, FORCE=1 without a terminal)
+	@found=""; for d in results .snakemake; do [ -e "$$d" ] && found="$$found $$d"; done; \
+	if [ -z "$$found" ]; then echo "make clean: nothing to delete (no results/, no .snakemake)"; exit 0; fi; \
+	what=""; for d in $$found; do \
+	  what="$$what$${what:+, }$$d/ ($$(find $$d -type f | wc -l | tr -d ' ') files, $$(du -sh $$d | cut -f1))"; done; \
+	echo "make clean: deletes $$what"; \
+	if [ -n "$$(ls -A .snakemake/locks 2>/dev/null)" ]; then \
+	  echo "make clean: .snakemake/locks is not empty: a Snakemake run may be live here"; fi; \
+	if [ -n "$(filter 1 yes true,$(FORCE))" ]; then :; \
+	elif [ -t 0 ]; then printf 'Delete them? [y/N] '; read answer; \
+	  case "$$answer" in [yY]|[yY][eE][sS]) ;; *) echo "make clean: nothing deleted"; exit 1;; esac; \
+	else echo "make clean: no terminal to confirm on, nothing deleted: make clean FORCE=1 deletes them" >&2; exit 1; fi; \
+	rm -rf $$found; echo "make clean: deleted$$found"

@@ -1,20 +1,34 @@
 # modexp: the study "Automatic learning of motion primitives for modular robots" as a workflow.
 # Each stage is one file in workflow/rules; every rule is thin and calls the modexp package.
-# Targets: all (default), models, learn, trials, tables, figures, results/figures/fig12.png; see
-# docs/running.md for partial runs. `videos` (workflow/rules/render.smk) is not part of `all`: it needs an
-# OpenGL backend, and the study must run on a machine without one.
+# Targets: all (default), models, learn, trials, tables, figures, results/figures/fig12.png,
+# scenarios; see docs/running.md for partial runs and docs/scenarios.md for scenarios. `videos`
+# (workflow/rules/render.smk) is not part of `all`: it needs an OpenGL backend, and the study must
+# run on a machine without one.
+import json
+import sys
+
 from snakemake.utils import min_version
 
 min_version("9.0")
+sys.path.insert(0, os.path.join(workflow.basedir, "src"))  # the checkout's package, the one the rules run
 
 
 configfile: os.path.join(workflow.basedir, "config/config.yaml")
+
+
+# A report describes the study that ran: its config as recorded beside its results
+# (results/study.json), not the config given at report time.
+if "--report" in sys.argv and os.path.exists("results/study.json"):
+    with open("results/study.json") as recorded:
+        config.clear()
+        config.update(json.load(recorded)["config"])
 
 
 include: "workflow/rules/common.smk"
 
 
 wildcard_constraints:
+    root=ROOT,
     robot="[a-z0-9_]+",
     broken="none|[0-9]+(-[0-9]+)*",
 
@@ -22,6 +36,7 @@ include: "workflow/rules/model.smk"
 include: "workflow/rules/learn.smk"
 include: "workflow/rules/evaluate.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/scenarios.smk"
 include: "workflow/rules/realitygap.smk"
 include: "workflow/rules/render.smk"
 
@@ -35,10 +50,12 @@ localrules:
     all,
     models,
     model,
+    scene,
     learn,
     trials,
     execute,
     tables,
+    study_record,
     figures,
     fig07,
     fig08,
@@ -48,6 +65,8 @@ localrules:
     fig11,
     convergence,
     fig12,
+    compare,
+    scenarios,
     # the videos too: a cluster's compute nodes seldom have the system's OpenGL libraries
     render_plan,
     render_fig11,
@@ -60,6 +79,8 @@ rule all:
         rules.models.input,
         rules.learn.input,
         rules.trials.input,
-        rules.tables.output,
+        [f"results/tables/{name}.csv" for name in ("sratio", "summary", "fig10", "speed", "trials", "budget")],
+        "results/study.json",
         rules.figures.input,
         rules.fig12.output.png,
+        rules.scenarios.input if SCENARIOS else [],

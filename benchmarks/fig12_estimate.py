@@ -3,7 +3,8 @@
 Measures the CPU seconds of one PSO iteration's batch of rollouts of reality.tau on the nominal
 model (process time, so a busy machine does not inflate it), and counts the stage's rollouts from
 the config: nominal_seeds PSO runs in the nominal and in the randomised simulation, the ranking of
-their personal bests, and per physical robot the simulation's bests measured and the three runs.
+their personal bests, and per physical robot the simulation's bests measured and the three runs
+of reality.trials each.
 The estimate assumes the rollout threads scale, so it is a lower bound on a busy machine.
 
   PYTHONPATH=src python benchmarks/fig12_estimate.py
@@ -28,7 +29,7 @@ def stage_rollouts(settings: dict) -> int:
     reality, particles = settings["reality"], settings["pso"]["particles"]
     swarms = reality["nominal_seeds"] * particles  # rollouts per simulation iteration, each simulation
     simulation = 2 * swarms * reality["nominal_iterations"] + swarms * (1 + reality["ensemble"])
-    physical = reality["seeds"] * (2 + len(realitygap.RUNS) * reality["iterations"] * particles)
+    physical = reality["seeds"] * (2 + len(realitygap.RUNS) * reality["trials"])
     return simulation + physical
 
 

@@ -26,6 +26,7 @@ from modexp.pso import PSO
 from modexp.robot import load_robot
 
 ROOT = Path(__file__).resolve().parents[1]
+PHYSICAL_ITERATIONS = 80  # issue 19's synchronous swarm on the robot (1,600 trials, the supplement's run; issue 26)
 
 
 def lockstep(pairs, settings, iterations):
@@ -57,8 +58,9 @@ def main() -> None:
     reality = settings["reality"]
     if args.tau:
         reality["tau"] = args.tau
+    physical_iterations = PHYSICAL_ITERATIONS
     if args.iterations:
-        reality["iterations"] = reality["nominal_iterations"] = args.iterations
+        physical_iterations = reality["nominal_iterations"] = args.iterations
     local = realitygap.reality_settings(settings)
     robot = load_robot(robot_path(settings, reality["robot"]))
     model = compile_model(model_xml(robot, local))
@@ -66,7 +68,7 @@ def main() -> None:
     lo, hi = nominal.learner.bounds()
     marks = (1, 25, 80, reality["nominal_iterations"])
     print(f"tau {reality['tau']} s, {settings['pso']['particles']} particles, "
-          f"{reality['nominal_iterations']} nominal / {reality['iterations']} physical iterations")
+          f"{reality['nominal_iterations']} nominal / {physical_iterations} physical iterations")
 
     keys = [("nominal", k) if k else ("nominal",) for k in range(args.first, args.first + args.nominal)]
     rngs = [np.random.default_rng(seed_for(settings["seed"], reality["robot"], "reality", *k)) for k in keys]
@@ -96,7 +98,7 @@ def main() -> None:
         state = init.bit_generator.state
         for name, start in starts.items():
             init.bit_generator.state = state  # the same PSO randomness for both initialisations
-            swarm, = lockstep([(robot_, PSO(lo, hi, settings["pso"], init, start))], local, reality["iterations"])
+            swarm, = lockstep([(robot_, PSO(lo, hi, settings["pso"], init, start))], local, physical_iterations)
             report(f"physical {draw} {name}", swarm, marks)
 
 

@@ -85,6 +85,7 @@ rrt:
   goal_bias: 0.2                # share of q_rand on the goal; calibrated (0.1-0.35 tried): more traps the tree at the wall, less misses the goal
   goal_on_path: true            # the goal counts when the new edge's pivot passes through it (the robot stops there); false: only its end point
   cache: true                   # re-expanding a node with the same primitive is not simulated again
+  exhausted: skip               # q_near passes by nodes whose every primitive is in the tree or infeasible from them (Cheng and LaValle 2002, resolution-complete for finite controls); keep: choose them as any other (the planner before issue 25)
   examples: {quadropod: [2-6]}  # trees saved for Fig. 8 (Quadropod, two broken modules); robots outside `robots` are skipped
 
 figures:
@@ -109,7 +110,11 @@ render:
 reality:
   robot: quadropod              # the paper's HW robot in Fig. 13 (which robot Fig. 12 used is not said)
   tau: 30.0                     # s; paper: the distance travelled in 30 s of motion
-  iterations: 80                # paper: Fig. 12 shows 80 iterations
+  trials: 80                    # evaluations on each physical robot: the paper's 80 iterations took ~40 minutes, one 30 s trial each
+  update: asynchronous          # PSO on the robot moves a particle right after its own trial, one trial an iteration as the paper's
+                                #   timing has it (synchronous: pso.particles trials an iteration, 4 iterations in 80 trials)
+  supplement: 0                 # trials of the supplementary long run (docs/fig12/supplement: 1600, 20 particles x 80 synchronous
+                                #   iterations, where the robots' optima lie); 0: not run
   nominal_iterations: 100       # the simulation's best: PSO on the nominal model with the paper's budget
   nominal_seeds: 3              # simulation time is cheap: the simulation's best is the best of 3 PSO runs (and the randomised one of 3);
                                 #   at tau 30 s 1 of 4 runs of this budget ended at half the others (146.6 vs 242-320 cm, issue 19), so
@@ -120,7 +125,7 @@ reality:
   ensemble: 10                  # domain randomisation's worlds (apart from the physical robots): one per iteration in turn, the
                                 #   ranking's mean over 10 has a third of one world's spread, for particles x nominal_seeds x 10 rollouts
   seeds: 3                      # physical robots (one perturbation draw each) x PSO seeds, for mean and spread
-  reset_time: 10.0              # s per evaluation to stop the robot and put it back at the start by hand
+  reset_time: 0.0               # s per trial beside tau (robot-time axis): none, as the paper's 80 iterations in ~40 min and 25 in ~13 say
   perturbation:                 # relative spreads (normal), or absolute where a unit is given
     mass: 0.1                   # each module half: batteries, cables and screws differ by ~10 %
     friction: 0.2               # the floor: the lab floor's friction is known to ~20 %

@@ -13,7 +13,7 @@ rrt:
   runs: 2
 reality:
   tau: 2.0
-  iterations: 2
+  trials: 4
   nominal_iterations: 2
   seeds: 2
 render:

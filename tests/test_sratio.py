@@ -10,8 +10,10 @@ def trials(rows):
     for robot, strategy, broken, successes in rows:
         level = failure.level(broken)
         for run in range(4):
+            # closest approach: run + 10 in set 3, so the pooled median differs from the sets' medians'
             out.append({"robot": robot, "strategy": strategy, "broken": broken, "level": level, "run": run,
-                        "success": run < successes, "iterations": 10 + run})
+                        "success": run < successes, "iterations": 10 + run,
+                        "closest": 0.5 if run < successes else run + 10.0 * (broken == "3")})
     return pd.DataFrame(out)
 
 
@@ -53,6 +55,23 @@ def test_summary_shares_and_median_speed():
     # Wilson interval of 3 of 4 sets: (0.75 + z^2/8 -+ z sqrt(0.75 * 0.25 / 4 + z^2/64)) / (1 + z^2/4)
     assert summary.loc[(1, "a"), ["share_100_low", "share_100_high"]].tolist() == pytest.approx([30.06, 95.44], abs=0.01)
     assert list(summary.loc[1].index) == ["r", "a"]  # the paper's order, not the alphabet's
+
+
+def test_summary_closest_missed_is_the_median_over_the_missed_runs():
+    runs = trials(ROWS)
+    table = sratio.sratio(runs)
+    speed = pd.DataFrame([{"robot": "q", "strategy": s, "level": 1, "speed": 1.0} for s in ("r", "a")])
+    full = sratio.summary(table, speed, runs)
+    summary = full.set_index(["level", "strategy"])
+    # level 1, r: missed runs 2, 3 of set 2, 0-3 of set 3 (+10) and 1-3 of set 4: 1 2 2 3 3 10 11 12 13
+    assert summary.loc[(1, "r"), "closest_missed"] == 3.0  # the sets' medians (2.5, 11.5, 2) would give 2.5
+    assert summary.loc[(1, "a"), "closest_missed"] == 3.0  # run 3 of set 2, the only one missed
+    assert pd.isna(summary.loc[(0, "r"), "closest_missed"])  # none missed
+    without = sratio.summary(table, speed)
+    assert without["closest_missed"].isna().all()
+    pd.testing.assert_frame_equal(without.drop(columns="closest_missed"), full.drop(columns="closest_missed"))
+    assert list(without.columns) == ["robot", "level", "strategy", "sets", "share_100", "share_100_low",
+                                     "share_100_high", "share_50", "mean_sratio", "median_speed", "closest_missed"]
 
 
 def test_speeds_count_infeasible_primitives_as_zero():

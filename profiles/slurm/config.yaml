@@ -17,6 +17,7 @@ jobs: 200                       # SLURM jobs queued at once (the full study has 
 latency-wait: 60                # shared file systems can be slow to show outputs
 rerun-incomplete: true
 retries: 1                      # a preempted or failed job is tried once more
+keep-going: true                # independent jobs go on after one fails; the failures are named at the end
 show-failed-logs: true
 # Job status through squeue, which every cluster has: the plugin's default, sacct, needs
 # slurmdbd, and without it (AccountingStorageType=accounting_storage/none) Snakemake never sees

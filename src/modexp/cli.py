@@ -34,8 +34,9 @@ def cmd_model(args) -> None:
     xml = model_xml(robot, _settings(args.settings))
     compile_model(xml)  # refuse to write a model MuJoCo cannot load
     write_text(args.xml, xml)
-    with atomic_path(args.schematic) as tmp:
-        schematic.save(robot, tmp)
+    if args.schematic:
+        with atomic_path(args.schematic) as tmp:
+            schematic.save(robot, tmp)
 
 
 def _logging() -> None:
@@ -185,17 +186,45 @@ def cmd_figure(args) -> None:
             rows.append(dict(panels, robot=load_robot(robot_path), broken=broken))
         figures.fig11_primitives(rows, args.out)
     elif args.name == "fig12":
-        figures.fig12_reality(read_table(args.table, ["run", "seed", "iteration", "robot_minutes", "best_cm"]), args.out)
+        figures.fig12_reality(read_table(args.table, ["run", "seed", "iteration", "evaluations", "robot_minutes",
+                                                      "best_cm"]), args.out)
     elif args.name == "convergence":
         figures.convergence([read_json(path, "primitives") for path in args.primitives], args.out)
 
 
+def cmd_record(args) -> None:
+    """The config and software a study ran with, beside its results (the report reads it)."""
+    from .io import write_text
+
+    record = {"config": _settings(args.config), "software": _settings(args.software)}
+    write_text(args.out, json.dumps(record, indent=1, sort_keys=True) + "\n")
+
+
+def cmd_compare(args) -> None:
+    from . import figures
+    from .io import atomic_path, read_table
+    from .study import compare
+
+    if len(args.names) != len(args.summaries):
+        raise ValueError(f"--names names {len(args.names)} scenarios for {len(args.summaries)} summaries")
+    table = compare({name: read_table(path, ["robot", "level", "strategy", "share_100"])
+                     for name, path in zip(args.names, args.summaries)})
+    with atomic_path(args.out) as tmp:
+        table.to_csv(tmp, index=False, float_format="%.6g")
+    figures.comparison(table, args.figure)
+
+
 def cmd_realitygap(args) -> None:
     from .io import atomic_path
-    from .realitygap import experiment
+    from .realitygap import experiment, supplement_settings
 
     _logging()
-    table = experiment(load_robot(args.robot), _settings(args.settings), args.threads)
+    settings = _settings(args.settings)
+    if args.supplement:
+        if not settings["reality"]["supplement"]:
+            raise ValueError("--supplement needs reality.supplement > 0 (its trials)")
+        settings = supplement_settings(settings)
+    table = experiment(load_robot(args.robot), settings, args.threads)
     with atomic_path(args.out) as tmp:
         table.to_csv(tmp, index=False, float_format="%.6g")
 
@@ -216,7 +245,7 @@ def cmd_render(args) -> None:
     from .io import read_json
 
     plan = read_json(args.plan, "trials")
-    model = args.model or Path(args.plan).resolve().parents[3] / "models" / f"{plan['robot']}.xml"
+    model = args.model or Path(args.plan).resolve().parents[3] / "scenes" / f"{plan['robot']}.xml"
     if not Path(model).is_file():
         raise OSError(f"{model}: no such model file (give --model)")
     shown = render.plan_video(plan, args.run, model, _render_settings(args), args.out, args.gif, args.html)
@@ -267,11 +296,12 @@ def _render_options(p) -> None:
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(prog="modexp", description=__doc__.splitlines()[0])
     sub = top.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("model", help="robot file -> MJCF in the scene, and its schematic")
+    p = sub.add_parser("model", help="robot file -> MJCF on the floor or in the scene, and its schematic")
     p.add_argument("--robot", required=True, help="robot YAML file")
-    p.add_argument("--settings", required=True, help="JSON: module, servo, physics sections and scene.start, scene.obstacles")
+    p.add_argument("--settings", required=True,
+                   help="JSON: module, servo, physics sections and scene.start (and scene.obstacles: the robot in the scene)")
     p.add_argument("--xml", required=True, help="output MJCF path")
-    p.add_argument("--schematic", required=True, help="output PNG path")
+    p.add_argument("--schematic", help="output PNG path")
     p.set_defaults(func=cmd_model)
     for kind, text in (("predefined", "the predefined primitives (D - d) on a robot"),
                        ("adapted", "the predefined primitives re-optimised with a failure (strategy a)"),
@@ -299,6 +329,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--settings", required=True, help="JSON: seed, module, servo, physics, cpg, pso, scene, reality sections")
     p.add_argument("--threads", type=int, default=1, help="rollout threads")
     p.add_argument("--out", required=True, help="output CSV (results/tables/fig12.csv)")
+    p.add_argument("--supplement", action="store_true",
+                   help="the supplement's long run instead: reality.supplement trials, synchronous")
     p.set_defaults(func=cmd_realitygap)
     p = sub.add_parser("config", help="check config overlays as the workflow would read them (run in the workflow's root)")
     p.add_argument("files", nargs="*", help="overlays on config/config.yaml, in Snakemake's --configfile order")
@@ -306,7 +338,7 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("render", help="a video of one saved plan (MP4; optionally a GIF and an HTML page)")
     p.add_argument("plan", help="a trials JSON, results/trials/{robot}/{strategy}/{broken}.json")
     p.add_argument("--run", type=int, default=0, help="which run's plan (default 0, the run Fig. 8 draws)")
-    p.add_argument("--model", help="MJCF (default: results/models/{robot}.xml beside the plan's results folder)")
+    p.add_argument("--model", help="MJCF (default: results/scenes/{robot}.xml beside the plan's results folder)")
     _render_options(p)
     p.set_defaults(func=cmd_render)
     p = sub.add_parser("render-primitives", help="a video of a Fig. 11 row: healthy, r, a and m primitives, 2 x 2")
@@ -324,6 +356,17 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--out-dir", required=True)
     p.add_argument("--settings", required=True, help="JSON with the rrt section (k_max, k_extended: budget.csv)")
     p.set_defaults(func=cmd_tables)
+    p = sub.add_parser("record", help="the config and software a study ran with, as JSON beside its results")
+    p.add_argument("--config", required=True, help="JSON: the study's config")
+    p.add_argument("--software", required=True, help="JSON: package versions")
+    p.add_argument("--out", required=True, help="output JSON (results/study.json)")
+    p.set_defaults(func=cmd_record)
+    p = sub.add_parser("compare", help="scenarios side by side: their summaries in one table and a figure")
+    p.add_argument("--summaries", nargs="+", required=True, help="each scenario's tables/summary.csv")
+    p.add_argument("--names", nargs="+", required=True, help="the scenarios' names, in the same order")
+    p.add_argument("--out", required=True, help="output CSV (results/scenarios/summary.csv)")
+    p.add_argument("--figure", required=True, help="output PNG (a PDF is written beside it)")
+    p.set_defaults(func=cmd_compare)
     p = sub.add_parser("figure", help="one of the paper's figures")
     p.add_argument("name", choices=["fig07", "fig08", "fig09", "fig10", "fig10_budget", "fig11", "fig12", "convergence"])
     p.add_argument("--out", required=True, help="output PNG (a PDF is written beside it)")

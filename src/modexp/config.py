@@ -184,6 +184,26 @@ def merge(base: dict, over: dict) -> dict:
     return out
 
 
+def typed(value, base=None):
+    """A --config value as an overlay file would give it: Snakemake reads the leaves of a nested
+    --config value as text ('rrt={"k_max": 9}' gives "9"), so each leaf is read as YAML and the
+    result laid on `base` (what the config has at that key)."""
+    def leaves(v):
+        if isinstance(v, dict):
+            return {k: leaves(x) for k, x in v.items()}
+        if isinstance(v, list):
+            return [leaves(x) for x in v]
+        if isinstance(v, str):
+            try:
+                return yaml.safe_load(v)
+            except yaml.YAMLError:
+                return v
+        return v
+
+    value = leaves(value)
+    return merge(base, value) if isinstance(base, dict) and isinstance(value, dict) else value
+
+
 def load(root: Path, *overlays) -> dict:
     """The workflow's config outside Snakemake (tests, scripts): root's config/config.yaml with
     overlays (dicts, or YAML paths relative to the working directory, as Snakemake's

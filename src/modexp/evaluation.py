@@ -22,9 +22,13 @@ from .rrt_mp import grow
 log = logging.getLogger("modexp")
 STRATEGIES = ("r", "a", "m")
 # success and what follows are the run at K_max (the paper's); reached_at and
-# extension_simulations come from the same run continued up to rrt.k_extended
+# extension_simulations come from the same run continued up to rrt.k_extended. idle_iterations:
+# the iterations up to K_max (or the goal) that added nothing to the tree; closest: the tree's
+# closest approach to the goal, module sizes (along its edges with rrt.goal_on_path; below
+# d_goal iff success)
 TRIAL_COLUMNS = ["robot", "strategy", "broken", "level", "run", "seed", "success", "iterations", "tree_size",
-                 "plan_length", "distance", "simulations", "cache_hits", "reached_at", "extension_simulations"]
+                 "plan_length", "distance", "simulations", "cache_hits", "idle_iterations", "closest",
+                 "reached_at", "extension_simulations"]
 AT_K_MAX = TRIAL_COLUMNS[:TRIAL_COLUMNS.index("reached_at")]
 
 
@@ -71,6 +75,7 @@ def evaluate(learner: Learner, robot: str, strategy: str, sets) -> list[tuple]:
                 "run": run, "seed": int(seed.generate_state(1)[0]), "success": result.success,
                 "iterations": result.iterations, "tree_size": len(result.tree.states), "plan_length": len(steps),
                 "distance": result.distance, "simulations": result.simulations, "cache_hits": result.cache_hits,
+                "idle_iterations": result.idle_iterations, "closest": result.closest,
                 "reached_at": result.reached_at, "extension_simulations": result.extension_simulations,
             })
             log.info("%s run %d: %s in %d iterations%s", failure.name, run,

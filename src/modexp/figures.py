@@ -232,22 +232,59 @@ REALITY_RUNS = {"scratch": ("from scratch", "#7f7f7f"),
 
 def fig12_reality(table, png) -> None:
     """PSO on the physical robot from scratch, initialised with the simulation's best and with
-    the domain-randomised simulation's best: the best measured distance per iteration, mean
-    and range over the seeds on one axis so the curves compare, with robot time on top."""
+    the domain-randomised simulation's best: the best measured distance against trials on the
+    robot (the paper's x axis: one 30 s trial an iteration), mean and range over the seeds, with
+    robot time on top and the paper's marks (25 and 80 trials) where they fall."""
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
-    per_iteration = float(table.groupby("iteration")["robot_minutes"].first().iloc[0])
+    first = table.iloc[0]
+    per_trial = float(first.robot_minutes / first.evaluations)
+    per_iteration = int(first.evaluations // first.iteration)
     for run, (label, colour) in REALITY_RUNS.items():
-        sub = table[table.run == run].pivot_table(index="iteration", columns="seed", values="best_cm")
+        sub = table[table.run == run].pivot_table(index="evaluations", columns="seed", values="best_cm")
         if sub.empty:
             continue
-        ax.fill_between(sub.index, sub.min(axis=1), sub.max(axis=1), color=colour, alpha=0.2, lw=0)
-        ax.plot(sub.index, sub.mean(axis=1), "-", color=colour, lw=1.6, label=label)
-    ax.set_xlabel("PSO iteration")
+        ax.fill_between(sub.index, sub.min(axis=1), sub.max(axis=1), color=colour, alpha=0.2, lw=0, step="post")
+        ax.plot(sub.index, sub.mean(axis=1), "-", color=colour, lw=1.6, label=label, drawstyle="steps-post")
+    for mark in (25, 80):
+        if mark < table.evaluations.max():
+            ax.axvline(mark, color="k", lw=0.6, ls=":")
+    ax.set_xlabel("trials on the robot (evaluations)")
     ax.set_ylabel("best distance in tau [cm]")
     ax.grid(alpha=0.3)
-    top = ax.secondary_xaxis("top", functions=(lambda i: i * per_iteration, lambda t: t / per_iteration))
+    top = ax.secondary_xaxis("top", functions=(lambda n: n * per_trial, lambda t: t / per_trial))
     top.set_xlabel("robot time [min]", fontsize=8)
+    pso = ("asynchronous PSO, one trial an iteration" if per_iteration == 1
+           else f"synchronous PSO, {per_iteration} trials an iteration")
     ax.legend(fontsize=7, title_fontsize=7, loc="lower right",
-              title=f"mean and range over {table.seed.nunique()} physical robots")
+              title=f"{pso}; mean and range over {table.seed.nunique()} physical robots")
+    fig.tight_layout()
+    save(fig, png)
+
+
+def comparison(table, png) -> None:
+    """Scenarios side by side: per robot (rows) and level (columns), each scenario's share of
+    sets at s-ratio 100 % per strategy, with its 95 % interval (over sets)."""
+    robots = sorted(table["robot"].unique())
+    levels = sorted(table["level"].unique())
+    scenarios = list(dict.fromkeys(table["scenario"]))
+    fig, axes = plt.subplots(len(robots), len(levels), figsize=(1.2 + 0.9 * len(scenarios) * len(levels),
+                                                                 2.8 * len(robots)), squeeze=False, sharey=True)
+    width = 0.8 / len(STRATEGIES)
+    for row, robot in zip(axes, robots):
+        for ax, level in zip(row, levels):
+            sub = table[(table.robot == robot) & (table.level == level)]
+            for k, strategy in enumerate(STRATEGIES):
+                bars = sub[sub.strategy == strategy].set_index("scenario").reindex(scenarios)
+                x = np.arange(len(scenarios)) + (k - 1) * width
+                error = [bars.share_100 - bars.share_100_low, bars.share_100_high - bars.share_100]
+                ax.bar(x, bars.share_100, width, yerr=error, capsize=2, color=COLOURS[strategy],
+                       label=LABELS[strategy], error_kw={"lw": 0.8})
+            sets = int(sub["sets"].max()) if len(sub) else 0
+            ax.set_title(f"{robot}, {level} broken (B = {sets})", fontsize=8)
+            ax.set_xticks(np.arange(len(scenarios)), scenarios, rotation=30, ha="right", fontsize=7)
+            ax.set_ylim(0, 105)
+            ax.grid(axis="y", alpha=0.3)
+        row[0].set_ylabel("% of sets with s-ratio 100 %")
+    axes[0][0].legend(fontsize=7, loc="lower left")
     fig.tight_layout()
     save(fig, png)

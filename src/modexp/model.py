@@ -1,5 +1,6 @@
-"""MJCF of a robot in the study's scene (ground, obstacles, the robot at the start), built
-with dm_control.mjcf. The goal and the sampling bounds belong to the planner, not the model.
+"""MJCF of a robot at the scene's start, on the open floor (what learning reads) or in the
+study's scene (with its obstacles: what the planner reads), built with dm_control.mjcf. The
+goal and the sampling bounds belong to the planner, not the model.
 
 A module is a cube of one module size made of two halves, a stator (towards the parent)
 and a rotor, joined at the cube's centre by one hinge driven by a position servo. Children
@@ -73,7 +74,7 @@ def _add_scene(root, settings: dict) -> None:
     scene = settings["scene"]
     root.worldbody.add("light", pos=[0, 0, 5], dir=[0, 0, -1], directional="true")
     root.worldbody.add("geom", name="ground", type="plane", size=[0, 0, 0.05], rgba=[0.8, 0.8, 0.8, 1])
-    if scene["obstacles"]:
+    if scene.get("obstacles"):
         body = root.worldbody.add("body", name=OBSTACLE_BODY)
         for k, obstacle in enumerate(scene["obstacles"]):
             body.add("geom", name=f"obstacle{k}", type="box",
@@ -110,7 +111,7 @@ def build_mjcf(robot: Robot, settings: dict) -> mjcf.RootElement:
         root.equality.add("joint", name=f"stuck{module.index}", joint1=joint_name(module.index),
                           polycoef=[0, 0, 0, 0, 0], active="false",
                           solref=[0.01, 1], solimp=[0.99, 0.999, 0.001, 0.5, 2])
-    if settings["scene"]["obstacles"]:
+    if settings["scene"].get("obstacles"):
         root.sensor.add("contact", name=CONTACT_SENSOR, body1=OBSTACLE_BODY,
                         subtree2=stator_name(robot.pivot), data="found", reduce="mindist", num=1)
     return root

@@ -1,9 +1,13 @@
 """What a stage's results depend on beyond its config: the package code it runs.
 
 Snakemake's own code trigger covers only a rule's text, so each rule carries a hash of the
-modules its stage runs as a param: its entry module and every modexp module reached from it
-by imports. The hash is of the code's syntax tree without docstrings
-(comments are not in the tree), so editing the prose does not rerun a study of many hours.
+code its stage runs as a param. A stage is named by its command in the CLI (`cli:cmd_model`):
+the hash covers that function, the CLI's top-level functions and names it reaches, and every
+modexp module those import, followed through their imports. The CLI's parser and the other
+stages' commands are not in it, so editing them reruns nothing. The hash is of the code's
+syntax tree without docstrings (comments are not in the tree), so editing the prose does not
+rerun a study of many hours. The code hashed is the checkout's (`package`), the code the rules
+run (the workflow puts the checkout's src/ first on PYTHONPATH).
 """
 
 from __future__ import annotations
@@ -11,6 +15,8 @@ from __future__ import annotations
 import ast
 import hashlib
 from pathlib import Path
+
+PACKAGE = Path(__file__).parent
 
 
 def _without_docstrings(tree: ast.AST) -> ast.AST:
@@ -23,15 +29,19 @@ def _without_docstrings(tree: ast.AST) -> ast.AST:
     return tree
 
 
-def source_hash(*sources: str) -> str:
+def _digest(trees) -> str:
     digest = hashlib.sha256()
-    for source in sources:
-        digest.update(ast.dump(_without_docstrings(ast.parse(source))).encode())
+    for tree in trees:
+        digest.update(ast.dump(_without_docstrings(tree)).encode())
     return digest.hexdigest()[:16]
 
 
+def source_hash(*sources: str) -> str:
+    return _digest(ast.parse(source) for source in sources)
+
+
 def _imports(tree: ast.AST) -> set[str]:
-    """The modexp modules a module imports, anywhere in it (`from . import x`, `from .x import y`)."""
+    """The modexp modules a piece of code imports, anywhere in it (`from . import x`, `from .x import y`)."""
     names = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom) and node.level == 1:
@@ -39,17 +49,67 @@ def _imports(tree: ast.AST) -> set[str]:
     return names
 
 
-def code_hash(*modules: str) -> str:
-    """The hash of modexp modules by name and every modexp module they import, so a rule
-    names only its stage's entry points; cli (its imports not followed: it reaches every
-    stage) and io (its output writing) are always included."""
-    here = Path(__file__).parent
-    sources, todo = {}, ["cli", "io", *modules]
+def _top_level(tree: ast.Module) -> dict[str, ast.stmt]:
+    """A module's top-level statements by the names they define."""
+    named = {}
+    for node in tree.body:
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            named[node.name] = node
+        elif isinstance(node, (ast.Import, ast.ImportFrom)):
+            for alias in node.names:
+                named[(alias.asname or alias.name).split(".")[0]] = node
+        elif isinstance(node, (ast.Assign, ast.AnnAssign)):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            for target in targets:
+                for name in ast.walk(target):
+                    if isinstance(name, ast.Name):
+                        named[name.id] = node
+    return named
+
+
+def _reached(tree: ast.Module, entry: str) -> list[ast.stmt]:
+    """The top-level statements of a module that its function `entry` reaches by name."""
+    named = _top_level(tree)
+    if entry not in named:
+        raise KeyError(f"no top-level {entry} in the module")
+    seen, todo, order = set(), [entry], []
     while todo:
         name = todo.pop()
-        if name in sources:
+        node = named.get(name)
+        if node is None or id(node) in seen:
             continue
-        sources[name] = (here / f"{name}.py").read_text()
-        if name != "cli":
-            todo.extend(_imports(ast.parse(sources[name])))
-    return source_hash(*(sources[name] for name in sorted(sources)))
+        seen.add(id(node))
+        order.append(node)
+        todo.extend(n.id for n in ast.walk(node) if isinstance(n, ast.Name))
+    return sorted(order, key=lambda node: node.lineno)
+
+
+def code_hash(*entries: str, package: str | Path = PACKAGE) -> str:
+    """The hash of the code a stage runs: `module:function` entries (the function and what it
+    reaches in its module) or whole modules by name, and every modexp module they import;
+    io (its output writing) is always included."""
+    package = Path(package)
+    parsed: dict[str, ast.Module] = {}
+
+    def tree(name: str) -> ast.Module:
+        if name not in parsed:
+            parsed[name] = ast.parse((package / f"{name}.py").read_text())
+        return parsed[name]
+
+    parts, modules = {}, set()
+    for entry in entries:
+        module, _, function = entry.partition(":")
+        if function:
+            reached = _reached(tree(module), function)
+            parts[entry] = reached
+            modules |= set().union(*(_imports(node) for node in reached))
+        else:
+            modules.add(module)
+    todo = ["io", *modules]
+    while todo:
+        name = todo.pop()
+        if name in parts:
+            continue
+        parts[name] = [tree(name)]
+        todo.extend(_imports(tree(name)))
+    return _digest(node for key in sorted(parts) for node in parts[key])

@@ -8,7 +8,9 @@ The cost is the paper's: the distance travelled in `reality.tau` seconds, here i
 PSO on the physical robot runs from scratch, initialised with the simulation's best (the best of
 `reality.nominal_seeds` PSO runs on the nominal model), and, beyond the paper, initialised with
 the best of as many runs in a domain-randomised simulation (worlds drawn with the same spreads,
-apart from the physical robots); on a physical robot every evaluation is one run of tau plus a reset.
+apart from the physical robots). The robot's budget is counted in trials, one evaluation of tau
+each: the paper's 80 iterations took ~40 minutes, one 30 s trial an iteration, so PSO on the robot
+is asynchronous by default (a particle moves right after its own trial).
 """
 
 from __future__ import annotations
@@ -89,6 +91,58 @@ class TravelledDistance:
 RUNS = ("scratch", "initialised", "randomised")  # from random motions, the nominal best, the randomised best
 
 
+class AsynchronousPSO(PSO):
+    """PSO that scores one particle per iteration, in turn, and moves it at once with the best
+    known then (asynchronous PSO, Carlisle & Dozier 2001): one trial per iteration, as the paper's
+    robot time has it. The same rule (1), so with the same trials it differs from `PSO` only in
+    when the global best reaches a particle."""
+
+    turn = 0
+
+    def ask(self) -> np.ndarray:
+        return self.x[self.turn][None].copy()
+
+    def tell(self, cost) -> np.ndarray:
+        i, cost = self.turn, float(np.asarray(cost, dtype=float).reshape(-1)[0])
+        cost = np.inf if np.isnan(cost) else cost
+        self.evaluations += 1
+        better = cost < self.pbest_cost[i]
+        if better:
+            self.pbest[i], self.pbest_cost[i] = self.x[i], cost
+        if self.pbest_cost[i] < self.best_cost or not np.isfinite(self.best_cost):
+            self.best, self.best_cost = self.pbest[i].copy(), float(self.pbest_cost[i])
+        self.history.append(self.best_cost)
+        r1, r2 = self.rng.random((2, self.x.shape[1]))
+        v = (self.inertia * self.v[i] + self.phi1 * r1 * (self.pbest[i] - self.x[i])
+             + self.phi2 * r2 * (self.best - self.x[i]))
+        v = np.clip(v, -self.vmax, self.vmax)
+        moved = self.x[i] + v
+        v[(moved < self.lo) | (moved > self.hi)] = 0.0
+        self.x[i], self.v[i] = np.clip(moved, self.lo, self.hi), v
+        self.turn = (i + 1) % len(self.x)
+        return np.array([better])
+
+
+def physical_swarm(lo, hi, settings: dict, rng: np.random.Generator, start_at) -> tuple[PSO, int]:
+    """The swarm on the robot and its iterations for `reality.trials`: asynchronous, one trial an
+    iteration; synchronous, pso.particles trials an iteration (the simulation's PSO)."""
+    trials, particles = settings["reality"]["trials"], settings["pso"]["particles"]
+    if settings["reality"]["update"] == "asynchronous":
+        return AsynchronousPSO(lo, hi, settings["pso"], rng, start_at), trials
+    if trials % particles:
+        raise ValueError(f"reality.trials {trials} is not a whole number of synchronous iterations of "
+                         f"{particles} particles")
+    return PSO(lo, hi, settings["pso"], rng, start_at), trials // particles
+
+
+def supplement_settings(settings: dict) -> dict:
+    """The supplement's long run: `reality.supplement` trials, synchronous like the simulation's
+    PSO (20 x 80 = 1,600: where the physical robots' optima lie, far beyond the paper's budget)."""
+    out = copy.deepcopy(settings)
+    out["reality"].update(trials=settings["reality"]["supplement"], update="synchronous")
+    return out
+
+
 def lockstep(robots: list[TravelledDistance], swarms: list[PSO], iterations: int) -> list[PSO]:
     """PSO maximising the travelled distance, the swarms together: at iteration t every particle
     is scored in robots[t % len(robots)], one rollout batch, so a randomised world is the same
@@ -128,14 +182,12 @@ def start(ranked: np.ndarray, initialise: str, particles: int) -> np.ndarray:
     return ranked[:1] if initialise == "best" else ranked[:particles]
 
 
-def experiment(robot: Robot, settings: dict, threads: int = 1) -> pd.DataFrame:
-    """Fig. 12's table: per seed, PSO on that seed's physical robot from scratch, initialised with
-    the nominal simulation's best and with the domain-randomised simulation's best, the best
-    cost per iteration against evaluations and robot time."""
+def simulation_bests(robot: Robot, settings: dict, threads: int = 1):
+    """What the physical runs start from: the model, and per initialised run its simulation's
+    ranked personal bests with the best's simulated distance (the nominal and the randomised)."""
     reality = settings["reality"]
     local = reality_settings(settings)
     model = compile_model(model_xml(robot, local))
-    particles = settings["pso"]["particles"]
 
     def key(*keys):
         return seed_for(settings["seed"], reality["robot"], "reality", *keys)
@@ -149,30 +201,49 @@ def experiment(robot: Robot, settings: dict, threads: int = 1) -> pd.DataFrame:
         "randomised": learned_in_simulation(worlds, settings, [key("randomised", k) for k in seeds],
                                             lambda x: np.mean([w.distance(x) for w in worlds], axis=0)),
     }
-    starts = {run: start(ranked, reality["initialise"], particles) for run, (ranked, _) in learned.items()}
-    starts["scratch"] = None
     for run, (_, score) in learned.items():  # the stage takes minutes: say where it is
         log.info("realitygap: the %s run's simulation's best travels %.1f cm in simulation", run, score)
+    for each in (nominal, *worlds):
+        each.learner.sim.close()
+    return model, learned
+
+
+def on_physical_robots(model: mujoco.MjModel, learned: dict, settings: dict, threads: int = 1) -> pd.DataFrame:
+    """Fig. 12's table: per seed, PSO on that seed's physical robot for `reality.trials` from
+    scratch and from each simulation's personal bests, the best so far per iteration against
+    trials (`evaluations`) and robot time."""
+    reality = settings["reality"]
+    local = reality_settings(settings)
+    minutes = (reality["tau"] + reality["reset_time"]) / 60.0  # robot time per trial
+    starts = {run: start(ranked, reality["initialise"], settings["pso"]["particles"])
+              for run, (ranked, _) in learned.items()}
+    starts["scratch"] = None
     bests = np.stack([ranked[0] for ranked, _ in learned.values()])
-    lo, hi = nominal.learner.bounds()
     rows = []
     for draw in range(reality["seeds"]):
-        physical_key, *run_keys = key(draw).spawn(1 + len(RUNS))
+        physical_key, *run_keys = seed_for(settings["seed"], reality["robot"], "reality", draw).spawn(1 + len(RUNS))
         trial = world(model, reality["perturbation"], physical_key, local, threads)
+        lo, hi = trial.learner.bounds()
         on_robot = dict(zip(learned, trial.distance(bests)))
-        swarms = [PSO(lo, hi, settings["pso"], np.random.default_rng(k), starts[run]) for run, k in zip(RUNS, run_keys)]
-        lockstep([trial], swarms, reality["iterations"])
+        made = [physical_swarm(lo, hi, settings, np.random.default_rng(k), starts[run]) for run, k in zip(RUNS, run_keys)]
+        swarms = lockstep([trial], [swarm for swarm, _ in made], made[0][1])
         for run, swarm in zip(RUNS, swarms):
             sim_best = "randomised" if run == "randomised" else "initialised"  # scratch rows: the nominal best
+            per_iteration = swarm.evaluations // len(swarm.history)
             for iteration, cost in enumerate(swarm.history, start=1):
-                evaluations = iteration * particles
+                evaluations = iteration * per_iteration
                 rows.append({"seed": draw, "run": run, "iteration": iteration, "evaluations": evaluations,
-                             "robot_minutes": evaluations * (reality["tau"] + reality["reset_time"]) / 60.0,
+                             "robot_minutes": evaluations * minutes,
                              "best_cm": -cost, "sim_best_in_simulation_cm": learned[sim_best][1],
                              "sim_best_on_robot_cm": float(on_robot[sim_best])})
         trial.learner.sim.close()
-        log.info("realitygap: physical robot %d: %s cm", draw,
+        log.info("realitygap: physical robot %d after %d trials: %s cm", draw, reality["trials"],
                  ", ".join(f"{run} {-swarm.best_cost:.1f}" for run, swarm in zip(RUNS, swarms)))
-    for each in (nominal, *worlds):
-        each.learner.sim.close()
     return pd.DataFrame(rows)
+
+
+def experiment(robot: Robot, settings: dict, threads: int = 1) -> pd.DataFrame:
+    """Fig. 12's table (or, with supplement_settings, the supplement's): the simulations' bests,
+    then the three runs on each physical robot."""
+    model, learned = simulation_bests(robot, settings, threads)
+    return on_physical_robots(model, learned, settings, threads)

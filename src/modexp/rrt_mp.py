@@ -18,7 +18,24 @@ must still be feasible, as for every other edge.
 Applying a primitive to a node is deterministic, so the result is cached and a node
 expanded again with the same primitive is not simulated again; nor is the same edge added
 to the tree twice: an iteration whose feasible results are all in the tree already adds
-nothing (and still counts towards K_max).
+nothing (and still counts towards K_max: an idle iteration, `idle_iterations`).
+
+With rrt.exhausted = skip, q_near is the nearest node that is not exhausted: one from which
+every primitive has been tried to the end, each either an edge the tree holds or a rollout
+that came back infeasible (Cheng and LaValle's resolution-complete RRT, ICRA 2002, for a
+finite set of controls). Expanding such a node again can add only a random CPG edge (p_r),
+so nearest-neighbour selection, goal-biased draws included, passes it by. What a node has
+left is known only from what was tried from it; no rollout is run to learn it. Random CPG
+settings do not count towards it and still replace primitives at whichever node is chosen.
+When every node is exhausted, the iteration goes on as keep would: q_near is the nearest
+node of all, whose random CPG edges are the only ones that can still grow the tree. With
+keep, exhausted nodes are chosen like any other (the planner before the option). Either way
+the random draws are the same, in the same order, whichever node is chosen, and what a node
+has left does not depend on the cache (a cached rollout's result is the simulated one).
+
+`closest` is the run's closest approach to the goal, in module sizes: the least planar
+distance to the goal of the tree's pivots, and with goal_on_path of every physics step along
+the tree's edges (where the goal test looks); a run reached the goal iff it is below d_goal.
 
 An s-ratio is a function of the planning budget. The draws up to iteration k do not depend
 on K_max, so a run that misses the goal by K_max goes on up to k_extended and records the
@@ -88,6 +105,8 @@ class Result:
     cache_hits: int
     reached_at: int | None = None  # iteration the goal was reached, up to k_extended; None: not by then
     extension_simulations: int = 0  # simulations spent past K_max (on a run that missed by then)
+    idle_iterations: int = 0  # iterations that added nothing to the tree
+    closest: float = float("nan")  # closest approach of the tree to the goal (module sizes; see the docstring)
 
     @property
     def plan_nodes(self) -> list[int]:
@@ -126,9 +145,14 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
     start = learner.start if start is None else start
     cache: dict[tuple[int, int], tuple] = {}
     expanded: set[tuple[int, int]] = set()  # (node, primitive) edges already in the tree
+    skip = rrt.get("exhausted", "skip") == "skip"
+    # per node, the primitives tried to the end from it: an edge in the tree, or infeasible
+    tried: list[set[int]] = [set()]
+    exhausted: list[bool] = [not len(primitives)]
     tree = Tree()
     tree.add(start, start[1:3] / size, -1, -1, None, 0.0)
-    simulations = hits = 0
+    simulations = hits = idle = 0
+    closest = float(np.linalg.norm(tree.pivots[0] - goal))
 
     def arrival(path) -> int | None:
         """The physics step at which a pivot path (steps + 1, 2) counts as in the goal, if any."""
@@ -138,10 +162,31 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
         steps = np.flatnonzero(inside[1:])
         return int(steps[0]) + 1 if steps.size else None
 
+    def approach(path, arrived) -> float:
+        """The edge's closest approach to the goal where the goal test looks: its end, or with
+        goal_on_path every step it runs (up to where it is cut in the goal)."""
+        if not rrt["goal_on_path"]:
+            return float(np.linalg.norm(path[-1] - goal))
+        return float(np.min(np.linalg.norm(path[1:(arrived or nstep) + 1] - goal, axis=1)))
+
+    def nearest(point) -> int:
+        """q_near: the nearest node, passing exhausted ones by with skip (unless all are)."""
+        if skip and any(exhausted):
+            open_nodes = np.flatnonzero(~np.array(exhausted))
+            if open_nodes.size:
+                pivots = np.array(tree.pivots)[open_nodes]
+                return int(open_nodes[np.argmin(np.linalg.norm(pivots - point, axis=1))])
+            # every node is exhausted: as keep, the nearest of all (only its random edges can add)
+        return tree.nearest(point)
+
+    def try_out(node, k) -> None:
+        tried[node].add(k)
+        exhausted[node] = len(tried[node]) == len(primitives)
+
     def finish(success, iterations, node=None):
         node = tree.nearest(goal) if node is None else node
         return Result(success, iterations, tree, node, float(np.linalg.norm(tree.pivots[node] - goal)),
-                      simulations, hits)
+                      simulations, hits, idle_iterations=idle, closest=closest)
 
     if np.linalg.norm(tree.pivots[0] - goal) < rrt["d_goal"]:
         return dataclasses.replace(finish(True, 0, 0), reached_at=0)
@@ -151,13 +196,13 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
         if iteration == k_max + 1:
             at_budget = dataclasses.replace(finish(False, k_max), tree=tree.copy())
         q_rand = goal if rng.random() < rrt["goal_bias"] else rng.uniform(low, high)
-        near = tree.nearest(q_rand)
+        near = nearest(q_rand)
         # one draw per primitive whatever the cache holds, so plans do not depend on the cache
         random_edge = rng.random(len(primitives)) < rrt["p_random"]
         random_x = cpg.random(rng, len(primitives), lo, hi)
         edges = [(-1, random_x[k]) if random_edge[k] else (k, primitives[k]) for k in range(len(primitives))]
         todo = [j for j, (k, _) in enumerate(edges) if k < 0 or not rrt["cache"] or (near, k) not in cache]
-        results: dict[int, tuple] = {}  # edge -> (end state, end pivot, feasible, arrival step)
+        results: dict[int, tuple] = {}  # edge -> (end state, end pivot, feasible, arrival step, approach)
         if todo:
             outcome = yield lockstep.Request(np.array([edges[j][1] for j in todo]), failure, tree.states[near])
             simulations += len(todo)
@@ -167,24 +212,33 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
                 # the robot stops where it enters the goal region: the state at that step (a copy,
                 # so the tree does not keep the batch's trajectories alive)
                 end = outcome.states[row, arrived or nstep].copy()
-                results[j] = (end, path[-1], bool(outcome.feasible[row]), arrived)
+                results[j] = (end, path[-1], bool(outcome.feasible[row]), arrived, approach(path, arrived))
                 if edges[j][0] >= 0 and rrt["cache"]:
                     cache[(near, edges[j][0])] = results[j]
         for j, (k, _) in enumerate(edges):
             if j not in results:
                 results[j] = cache[(near, k)]
                 hits += 1
+        for j, (k, _) in enumerate(edges):
+            if k >= 0 and not results[j][2]:
+                try_out(near, k)
         # q_new is the closest new configuration: one the tree holds already would add nothing
         feasible = [j for j in range(len(edges)) if results[j][2]
                     and not (edges[j][0] >= 0 and (near, edges[j][0]) in expanded)]
         if not feasible:
+            idle += 1
             continue
         best = min(feasible, key=lambda j: np.linalg.norm(results[j][1] - q_rand))
-        state, pivot, _, arrived = results[best]
+        state, pivot, _, arrived, edge_approach = results[best]
         if arrived is not None:  # the node is where the robot stopped, in the goal
             pivot = state[1:3] / size
         node = tree.add(state, pivot, near, edges[best][0], edges[best][1], (arrived or nstep) * dt)
         expanded.add((near, edges[best][0]))
+        tried.append(set())
+        exhausted.append(not len(primitives))
+        if edges[best][0] >= 0:
+            try_out(near, edges[best][0])
+        closest = min(closest, edge_approach, float(np.linalg.norm(tree.pivots[node] - goal)))
         if arrived is not None:
             if at_budget is None:
                 return dataclasses.replace(finish(True, iteration, node), reached_at=iteration)

@@ -35,10 +35,13 @@ def curve(table: pd.DataFrame, thresholds=THRESHOLDS) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def summary(table: pd.DataFrame, speed: pd.DataFrame) -> pd.DataFrame:
+def summary(table: pd.DataFrame, speed: pd.DataFrame, trials: pd.DataFrame | None = None) -> pd.DataFrame:
     """Per robot, level and strategy: sets, share with s-ratio = 100 % and >= 50 %, mean s-ratio,
-    median primitive speed."""
-    grouped = table.groupby(["robot", "level", "strategy"], sort=True)
+    median primitive speed; and with the trials (the runs `table` was made of), the median
+    closest approach to the goal of the runs that missed it (`closest_missed`, module sizes;
+    empty where none missed, and everywhere without the trials)."""
+    keys = ["robot", "level", "strategy"]
+    grouped = table.groupby(keys, sort=True)
     out = grouped.agg(sets=("sratio", "size"), mean_sratio=("sratio", "mean")).reset_index()
     full = grouped["sratio"].apply(lambda s: int((s >= 100).sum())).to_numpy()
     out["share_100"] = 100.0 * full / out["sets"]
@@ -46,11 +49,16 @@ def summary(table: pd.DataFrame, speed: pd.DataFrame) -> pd.DataFrame:
     low, high = wilson(full, out["sets"])
     out["share_100_low"], out["share_100_high"] = low, high
     median = speed.groupby(["robot", "level", "strategy"])["speed"].median().rename("median_speed")
-    out = out.join(median, on=["robot", "level", "strategy"])
+    out = out.join(median, on=keys)
+    if trials is not None and "closest" in trials:
+        missed = trials[~trials["success"].astype(bool)]
+        out = out.join(missed.groupby(keys)["closest"].median().rename("closest_missed"), on=keys)
+    else:
+        out["closest_missed"] = np.nan
     order = {s: k for k, s in enumerate(STRATEGIES)}
     out = out.sort_values(["robot", "level", "strategy"], key=lambda c: c.map(order) if c.name == "strategy" else c)
     return out[["robot", "level", "strategy", "sets", "share_100", "share_100_low", "share_100_high", "share_50",
-                "mean_sratio", "median_speed"]]
+                "mean_sratio", "median_speed", "closest_missed"]]
 
 
 def wilson(successes, trials, confidence: float = 0.95):

@@ -1,13 +1,20 @@
-# Config validation and the helpers the rules share.
+# Config validation, the studies (the plain one and its scenarios) and the helpers the rules share.
 import json
 import sys
 
 from snakemake.utils import validate
 
-from modexp.config import (SCHEMA, ConfigError, check, follow_robots, primitives_path, resolve_robot_dirs, robot_path,
-                           schema_problem, study_robots, study_sets)
+from modexp.config import (SCHEMA, ConfigError, check, follow_robots, resolve_robot_dirs, robot_path, schema_problem,
+                           study_robots, study_sets, typed)
 from modexp.provenance import code_hash
+from modexp import study
 
+PACKAGE = os.path.join(workflow.basedir, "src", "modexp")  # the checkout's package: what the rules run and hash
+# --config reads nested values as text ('rrt={"k_max": 9}' gives "9"): each is read as YAML,
+# as the same value in an overlay file would be
+for key, value in workflow.config_settings.config.items():
+    if isinstance(value, (dict, list)):
+        config[key] = typed(value, config.get(key))
 if problem := schema_problem(config, os.path.join(workflow.basedir, SCHEMA)):
     raise WorkflowError(f"config: {problem}")
 validate(config, os.path.join(workflow.basedir, SCHEMA))  # fills in the defaults
@@ -16,78 +23,113 @@ try:
     follow_robots(config, workflow.config_settings.overwrite_config)
     resolve_robot_dirs(config, workflow.basedir)  # the user's robot_dir relative to the working directory
     ROBOTS = check(config)
+    STUDIES = study.Studies(study.scenario_configs(config, workflow.basedir, workflow.config_settings.overwrite_config),
+                            {stage.command: code_hash(stage.command, package=PACKAGE) for stage in study.STAGES.values()})
 except ConfigError as err:
     raise WorkflowError(f"config: {err}")
 
 # The rules call the `modexp` command of the environment that runs Snakemake (it has modexp
-# installed), on a cluster node too, where each job's Snakemake reads this file again.
-shell.prefix(f'set -euo pipefail; export PATH="{os.path.dirname(sys.executable)}:$PATH"; ')
+# installed), on a cluster node too, where each job's Snakemake reads this file again; the
+# checkout's src/ comes first on PYTHONPATH, so the code that runs is the code hashed.
+shell.prefix(f'set -euo pipefail; export PATH="{os.path.dirname(sys.executable)}:$PATH"'
+             f' PYTHONPATH="{os.path.dirname(PACKAGE)}${{{{PYTHONPATH:+:$PYTHONPATH}}}}"; ')
 # `snakemake --lint` asks each rule for a conda environment or container, and that lint is kept on purpose.
-# The software is the project's virtual environment (pyproject.toml, `make install`); the
-# package registries it installs from are all this project's machines reach.
+# The software is the project's virtual environment (pyproject.toml and constraints.txt, `make
+# install`); the versions a simulating stage depends on are its `software` param (study.software).
 STUDY = config["robots"]
-# What the simulating stages read of physics: the backend (the model file carries the rest).
-BACKEND = {"physics": ("backend",)}
 MODELLED = study_robots(config)
+SOFTWARE = study.software(config)
+ROOT = "results/|results/scenarios/[A-Za-z0-9_-]+/"
+
+
+def of(wildcards):
+    """The config of the study whose output a job makes (its root: results/ or a scenario's)."""
+    return STUDIES.configs[wildcards.root]
+
+
+def robot_input(root, robot):
+    """A study's robot file, relative to the working directory when inside it, so a study
+    copied or moved with its robots (a checkout run in place) reruns nothing."""
+    path = robot_path(STUDIES.configs[root], robot)
+    relative = os.path.relpath(path)
+    return relative if not relative.startswith("..") else str(path)
 
 
 def robot_file(wildcards):
-    return str(robot_path(config, wildcards.robot))
+    return robot_input(wildcards.root, wildcards.robot)
+
+
+def stage_settings(stage):
+    return lambda wildcards: study.stage_settings(of(wildcards), stage)
+
+
+def stage_code(stage):
+    return STUDIES.code[study.STAGES[stage].command]
+
+
+def held(stage, **fixed):
+    """An input function: where the job's study finds a stage's output (study.Studies.path)."""
+    def find(wildcards):
+        values = {**{k: v for k, v in wildcards.items() if k in ("robot", "broken", "strategy")}, **fixed}
+        return STUDIES.path(wildcards.root, stage, values["robot"], values.get("broken", "none"),
+                            values.get("strategy"))
+    return find
 
 
 def settings(*sections, **parts):
-    """The config sections a stage reads, as one JSON string (a rule's params); `parts` picks
-    some keys of a section, so a stage reruns only when what it reads changes."""
-    chosen = {key: config[key] for key in sections}
-    chosen.update({key: {k: config[key][k] for k in keys} for key, keys in parts.items()})
-    return json.dumps(chosen, sort_keys=True)
+    """The plain study's config sections a stage reads, as one JSON string (a rule's params)."""
+    return study.settings(config, sections, parts)
 
 
-# The figures' example sets are built on demand and stay out of the tables.
-SETS = {robot: study_sets(config, robot, ROBOTS[robot].m) for robot in STUDY}
+# Resources of a heavy job (study.runtime, study.memory): a retry asks for more; with the Warp
+# backend a job also asks for a GPU (docs/scaling.md says how to override them).
+def runtime(stage):
+    return lambda wildcards, threads, attempt: study.runtime(
+        stage, of(wildcards), ROBOTS_OF(wildcards.root)[wildcards.robot].m, threads, attempt)
+
+
+def memory(wildcards, attempt):
+    return study.memory(attempt)
+
+
+GPU = {"gpu": 1} if config["physics"]["backend"] == "warp" else {}
+_ROBOTS = {study.PLAIN: ROBOTS}
+
+
+def ROBOTS_OF(root):
+    if root not in _ROBOTS:
+        _ROBOTS[root] = check(STUDIES.configs[root])
+    return _ROBOTS[root]
+
+
+def sets_of(root):
+    """Each study robot's failure sets (the figures' example sets are built on demand and stay out of the tables)."""
+    config_ = STUDIES.configs[root]
+    return {robot: study_sets(config_, robot, ROBOTS_OF(root)[robot].m) for robot in config_["robots"]}
+
+
+SETS = sets_of(study.PLAIN)
 # Fig. 8 examples and Fig. 11 rows follow the failure study (modexp.config.study_robots).
-FIG11 = {robot: broken for robot, broken in config["figures"]["fig11"].items() if robot in STUDY}
-EXAMPLES = [(robot, broken) for robot, sets in config["rrt"]["examples"].items() if robot in STUDY for broken in sets]
+def fig11_rows(root):
+    config_ = STUDIES.configs[root]
+    return {robot: broken for robot, broken in config_["figures"]["fig11"].items() if robot in config_["robots"]}
 
 
-def shard_jobs():
-    """(name suffix, log name, robot, failure sets) of each job of a per-set stage: the
-    study's sets of each robot in shards of `shard` sets, learned or evaluated in lockstep in
-    one job; then the one-set job pattern for any set outside them (a figure's example set, a
-    file asked for by hand), which makes every job when the shard size is 1."""
-    size = config["shard"]
-    jobs = [] if size == 1 else [
-        (f"_{robot}_{k // size}", f"shard{k // size}", robot, SETS[robot][k:k + size])
-        for robot in STUDY for k in range(0, len(SETS[robot]), size)]
-    return jobs + [("", "{broken}", "{robot}", ["{broken}"])]
+def examples(root):
+    config_ = STUDIES.configs[root]
+    return [(robot, broken) for robot, sets in config_["rrt"]["examples"].items() if robot in config_["robots"]
+            for broken in sets]
 
 
-# A job's robot, strategy and failure sets, read from its output paths
-# (results/{kind}/{robot}/[{strategy}/]{broken}.{ext}): params derived from the output do not
-# trigger reruns, so a new shard size reruns nothing whose outputs exist.
-def job_robot(wildcards, output):
-    return output[0].split("/")[2]
+FIG11 = fig11_rows(study.PLAIN)
+EXAMPLES = examples(study.PLAIN)
 
 
-def job_strategy(wildcards, output):
-    return output[0].split("/")[3]
-
-
-def shard_sets(wildcards, output):
-    return " ".join(os.path.splitext(os.path.basename(f))[0] for f in output)
-
-
-def per_set(pattern, strategies=("r", "a", "m")):
-    """`pattern` expanded over every study robot, its failure sets and the strategies."""
-    return [pattern.format(robot=r, broken=b, strategy=s) for r in STUDY for b in SETS[r] for s in strategies]
-
-
-def primitives_file(robot, strategy, broken):
-    return primitives_path("results/primitives", robot, strategy, broken)
-
-
-def strategy_primitives(wildcards):
-    return primitives_file(wildcards.robot, wildcards.strategy, wildcards.broken)
+def per_set(root, stage, strategies=("r", "a", "m"), suffix=""):
+    """Where `root`'s study finds a stage's output of every robot, failure set and strategy."""
+    files = [STUDIES.path(root, stage, robot, broken, strategy)
+             for robot, sets in sets_of(root).items() for broken in sets for strategy in strategies]
+    return list(dict.fromkeys(f[: -len(".csv")] + suffix if suffix else f for f in files))
 
 
 def caption(name):
@@ -96,22 +138,21 @@ def caption(name):
 
 def fig11_inputs(wildcards):
     files = []
-    for robot, broken in FIG11.items():
-        files += [f"results/primitives/{robot}/predefined.json",
-                  f"results/primitives/{robot}/executed/r/{broken}.json",
-                  f"results/primitives/{robot}/adapted/{broken}.json",
-                  f"results/primitives/{robot}/taskbased/{broken}.json"]
+    for robot, broken in fig11_rows(wildcards.root).items():
+        files += [STUDIES.path(wildcards.root, "predefined", robot),
+                  STUDIES.path(wildcards.root, "execute", robot, broken, "r"),
+                  STUDIES.path(wildcards.root, "adapted", robot, broken),
+                  STUDIES.path(wildcards.root, "taskbased", robot, broken)]
     return files
 
 
 def convergence_inputs(wildcards):
     """Per study robot: the healthy robot's predefined and task-based learning, then the first
     `figures.convergence` failing sets' adapted and task-based learning."""
-    files = []
-    for robot in STUDY:
-        failing = [b for b in SETS[robot] if b != "none"][: config["figures"]["convergence"]]
-        files += [f"results/primitives/{robot}/predefined.json", f"results/primitives/{robot}/taskbased/none.json"]
+    root, files = wildcards.root, []
+    for robot, sets in sets_of(root).items():
+        failing = [b for b in sets if b != "none"][: STUDIES.configs[root]["figures"]["convergence"]]
+        files += [STUDIES.path(root, "predefined", robot), STUDIES.path(root, "taskbased", robot)]
         for broken in failing:
-            files += [f"results/primitives/{robot}/adapted/{broken}.json",
-                      f"results/primitives/{robot}/taskbased/{broken}.json"]
+            files += [STUDIES.path(root, "adapted", robot, broken), STUDIES.path(root, "taskbased", robot, broken)]
     return files

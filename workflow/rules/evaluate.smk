@@ -1,61 +1,51 @@
-# Stage 3: RRT-MP failure-recovery evaluation, rrt.runs runs per robot, strategy and failure set.
-RUN_SETTINGS = ("seed", "module", "cpg", "scene")
-RUN_CODE = code_hash("evaluation")
-EXECUTE_SETTINGS = ("seed", "module", "cpg")
-# What the runs read of primitives and rrt: not how the primitives were learned, nor which
-# trees Fig. 8 draws (adding an example must not rerun every evaluation).
-RUN_PARTS = {"primitives": ("virtual_goal",), "rrt": tuple(k for k in config["rrt"] if k != "examples"), **BACKEND}
+# Stage 3: RRT-MP failure-recovery evaluation, rrt.runs runs per robot, strategy and failure set
+# (one job each; its runs grow in lockstep, one batch of rollouts per iteration), in the scene.
 
 
-# One job per strategy and shard of failure sets (common.smk, shard_jobs): the shard's
-# rrt.runs x sets RRT-MP trees grow in lockstep, one batch of rollouts per iteration.
-for suffix, label, robot, shard in shard_jobs():
-    for strategy in ("r", "a", "m") if suffix else ("{strategy}",):
-        rule:
-            name:
-                f"evaluate_{strategy}{suffix}" if suffix else "evaluate"
-            input:
-                model=f"results/models/{robot}.xml",
-                primitives=strategy_primitives if not suffix else
-                list(dict.fromkeys(primitives_file(robot, strategy, broken) for broken in shard)),
-            output:
-                trials=[f"results/trials/{robot}/{strategy}/{broken}.csv" for broken in shard],
-                details=[f"results/trials/{robot}/{strategy}/{broken}.json" for broken in shard],
-            wildcard_constraints:
-                strategy="r|a|m",
-            params:
-                settings=lambda wildcards: settings(*RUN_SETTINGS, **RUN_PARTS),
-                code=RUN_CODE,
-                robot=job_robot,
-                strategy=job_strategy,
-                sets=lambda wildcards, output: shard_sets(wildcards, output.trials),
-            threads: config["threads"]
-            log:
-                f"results/logs/evaluate/{robot}/{strategy}/{label}.log",
-            benchmark:
-                f"results/benchmarks/evaluate/{robot}/{strategy}/{label}.tsv"
-            shell:
-                "modexp evaluate --model {input.model} --robot {params.robot} --broken {params.sets}"
-                " --strategy {params.strategy} --primitives {input.primitives} --settings {params.settings:q}"
-                " --threads {threads} --out {output.trials} --details {output.details} 2> {log}"
-
-        if suffix:
-            workflow.ruleorder(f"evaluate_{strategy}{suffix}", "evaluate")
+rule evaluate:
+    input:
+        model=held("scene"),
+        primitives=held("primitives"),
+    output:
+        trials=protected("{root}trials/{robot}/{strategy}/{broken}.csv"),
+        details=protected("{root}trials/{robot}/{strategy}/{broken}.json"),
+    wildcard_constraints:
+        strategy="r|a|m",
+    params:
+        settings=stage_settings("evaluate"),
+        code=stage_code("evaluate"),
+        software=SOFTWARE,
+    threads: config["threads"]
+    resources:
+        runtime=runtime("evaluate"),
+        mem_mb=memory,
+        **GPU,
+    group:
+        "evaluate"
+    log:
+        "{root}logs/evaluate/{robot}/{strategy}/{broken}.log",
+    benchmark:
+        "{root}benchmarks/evaluate/{robot}/{strategy}/{broken}.tsv"
+    shell:
+        "modexp evaluate --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
+        " --strategy {wildcards.strategy} --primitives {input.primitives} --settings {params.settings:q}"
+        " --threads {threads} --out {output.trials} --details {output.details} 2> {log}"
 
 
 rule execute:
     input:
-        model="results/models/{robot}.xml",
-        primitives=strategy_primitives,
+        model=held("model"),
+        primitives=held("primitives"),
     output:
-        "results/primitives/{robot}/executed/{strategy}/{broken}.json",
+        "{root}primitives/{robot}/executed/{strategy}/{broken}.json",
     wildcard_constraints:
         strategy="r|a|m",
     params:
-        settings=lambda wildcards: settings(*EXECUTE_SETTINGS, primitives=("virtual_goal",), **BACKEND),
-        code=RUN_CODE,
+        settings=stage_settings("execute"),
+        code=stage_code("execute"),
+        software=SOFTWARE,
     log:
-        "results/logs/execute/{robot}/{strategy}/{broken}.log",
+        "{root}logs/execute/{robot}/{strategy}/{broken}.log",
     shell:
         "modexp execute --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
         " --strategy {wildcards.strategy} --primitives {input.primitives} --settings {params.settings:q}"
@@ -64,4 +54,4 @@ rule execute:
 
 rule trials:
     input:
-        per_set("results/trials/{robot}/{strategy}/{broken}.csv"),
+        per_set(study.PLAIN, "evaluate"),

@@ -1,53 +1,71 @@
-# Stage 4: s-ratio tables, the paper's figures, and what the report shows.
-FIGURE_CODE = code_hash("figures")
+# Stage 4: s-ratio tables, the paper's figures, and what the report shows; per study (its root:
+# results/ or a scenario's), from the trials wherever that study finds them.
+FIGURE_CODE = code_hash("cli:cmd_figure", package=PACKAGE)
 
 
 rule tables:
     input:
-        trials=per_set("results/trials/{robot}/{strategy}/{broken}.csv"),
-        details=per_set("results/trials/{robot}/{strategy}/{broken}.json"),
+        trials=lambda w: per_set(w.root, "evaluate"),
+        details=lambda w: per_set(w.root, "evaluate", suffix=".json"),
     params:
-        settings=lambda wildcards: settings(rrt=("k_max", "k_extended")),
-        code=code_hash("sratio"),
+        settings=lambda w: study.settings(of(w), parts={"rrt": ("k_max", "k_extended")}),
+        code=code_hash("cli:cmd_tables", package=PACKAGE),
+        out=lambda w: f"{w.root}tables",
     output:
-        sratio=report("results/tables/sratio.csv", caption=caption("sratio"), category="Tables"),
-        summary=report("results/tables/summary.csv", caption=caption("summary"), category="Tables"),
-        fig10=report("results/tables/fig10.csv", caption=caption("fig10_table"), category="Tables"),
-        speed=report("results/tables/speed.csv", caption=caption("speed"), category="Tables"),
-        trials=report("results/tables/trials.csv", caption=caption("trials"), category="Tables"),
-        budget=report("results/tables/budget.csv", caption=caption("budget_table"), category="Tables"),
+        sratio=report("{root}tables/sratio.csv", caption=caption("sratio"), category="Tables"),
+        summary=report("{root}tables/summary.csv", caption=caption("summary"), category="Tables"),
+        fig10=report("{root}tables/fig10.csv", caption=caption("fig10_table"), category="Tables"),
+        speed=report("{root}tables/speed.csv", caption=caption("speed"), category="Tables"),
+        trials=report("{root}tables/trials.csv", caption=caption("trials"), category="Tables"),
+        budget=report("{root}tables/budget.csv", caption=caption("budget_table"), category="Tables"),
     log:
-        "results/logs/tables.log",
+        "{root}logs/tables.log",
     shell:
         "modexp tables --trials {input.trials} --details {input.details}"
-        " --settings {params.settings:q} --out-dir results/tables > {log} 2>&1"
+        " --settings {params.settings:q} --out-dir {params.out} > {log} 2>&1"
+
+
+rule study_record:
+    """The config and software a study ran with, beside its results: the report describes them."""
+    input:
+        "{root}tables/sratio.csv",
+    output:
+        "{root}study.json",
+    params:
+        config=lambda w: json.dumps(of(w), sort_keys=True),
+        software=SOFTWARE,
+    log:
+        "{root}logs/study_record.log",
+    shell:
+        "modexp record --config {params.config:q} --software {params.software:q} --out {output} > {log} 2>&1"
 
 
 rule fig07:
     input:
-        [str(robot_path(config, robot)) for robot in MODELLED],
+        lambda w: [robot_input(w.root, robot) for robot in study_robots(of(w))],
     output:
-        png=report("results/figures/fig07.png", caption=caption("fig07"), category="Figures"),
-        pdf="results/figures/fig07.pdf",
+        png=report("{root}figures/fig07.png", caption=caption("fig07"), category="Figures"),
+        pdf="{root}figures/fig07.pdf",
     params:
         code=FIGURE_CODE,
     log:
-        "results/logs/fig07.log",
+        "{root}logs/fig07.log",
     shell:
         "modexp figure fig07 --robots {input} --out {output.png} > {log} 2>&1"
 
 
 rule fig08:
     input:
-        lambda w: [f"results/trials/{w.robot}/{s}/{w.broken}.json" for s in ("r", "a", "m")],
+        lambda w: [STUDIES.path(w.root, "evaluate", w.robot, w.broken, s)[: -len(".csv")] + ".json"
+                   for s in ("r", "a", "m")],
     output:
-        png=report("results/figures/fig08_{robot}_{broken}.png", caption=caption("fig08"), category="Figures"),
-        pdf="results/figures/fig08_{robot}_{broken}.pdf",
+        png=report("{root}figures/fig08_{robot}_{broken}.png", caption=caption("fig08"), category="Figures"),
+        pdf="{root}figures/fig08_{robot}_{broken}.pdf",
     params:
-        settings=lambda wildcards: settings("scene", "rrt"),
+        settings=lambda w: study.settings(of(w), ("scene", "rrt")),
         code=FIGURE_CODE,
     log:
-        "results/logs/fig08_{robot}_{broken}.log",
+        "{root}logs/fig08_{robot}_{broken}.log",
     shell:
         "modexp figure fig08 --details {input} --robot {wildcards.robot} --broken {wildcards.broken}"
         " --settings {params.settings:q} --out {output.png} > {log} 2>&1"
@@ -55,43 +73,43 @@ rule fig08:
 
 rule fig09:
     input:
-        "results/tables/speed.csv",
+        "{root}tables/speed.csv",
     output:
-        png=report("results/figures/fig09.png", caption=caption("fig09"), category="Figures"),
-        pdf="results/figures/fig09.pdf",
+        png=report("{root}figures/fig09.png", caption=caption("fig09"), category="Figures"),
+        pdf="{root}figures/fig09.pdf",
     params:
         code=FIGURE_CODE,
     log:
-        "results/logs/fig09.log",
+        "{root}logs/fig09.log",
     shell:
         "modexp figure fig09 --table {input} --out {output.png} > {log} 2>&1"
 
 
 rule fig10:
     input:
-        "results/tables/fig10.csv",
+        "{root}tables/fig10.csv",
     output:
-        png=report("results/figures/fig10.png", caption=caption("fig10"), category="Figures"),
-        pdf="results/figures/fig10.pdf",
+        png=report("{root}figures/fig10.png", caption=caption("fig10"), category="Figures"),
+        pdf="{root}figures/fig10.pdf",
     params:
         code=FIGURE_CODE,
     log:
-        "results/logs/fig10.log",
+        "{root}logs/fig10.log",
     shell:
         "modexp figure fig10 --table {input} --out {output.png} > {log} 2>&1"
 
 
 rule fig10_budget:
     input:
-        "results/tables/budget.csv",
+        "{root}tables/budget.csv",
     output:
-        png=report("results/figures/fig10_budget.png", caption=caption("fig10_budget"), category="Figures"),
-        pdf="results/figures/fig10_budget.pdf",
+        png=report("{root}figures/fig10_budget.png", caption=caption("fig10_budget"), category="Figures"),
+        pdf="{root}figures/fig10_budget.pdf",
     params:
-        settings=lambda wildcards: settings(rrt=("k_max",)),
+        settings=lambda w: study.settings(of(w), parts={"rrt": ("k_max",)}),
         code=FIGURE_CODE,
     log:
-        "results/logs/fig10_budget.log",
+        "{root}logs/fig10_budget.log",
     shell:
         "modexp figure fig10_budget --table {input} --settings {params.settings:q} --out {output.png} > {log} 2>&1"
 
@@ -99,15 +117,15 @@ rule fig10_budget:
 rule fig11:
     input:
         primitives=fig11_inputs,
-        robots=[str(robot_path(config, robot)) for robot in FIG11],
+        robots=lambda w: [robot_input(w.root, robot) for robot in fig11_rows(w.root)],
     output:
-        png=report("results/figures/fig11.png", caption=caption("fig11"), category="Figures"),
-        pdf="results/figures/fig11.pdf",
+        png=report("{root}figures/fig11.png", caption=caption("fig11"), category="Figures"),
+        pdf="{root}figures/fig11.pdf",
     params:
-        sets=" ".join(FIG11.values()),
+        sets=lambda w: " ".join(fig11_rows(w.root).values()),
         code=FIGURE_CODE,
     log:
-        "results/logs/fig11.log",
+        "{root}logs/fig11.log",
     shell:
         "modexp figure fig11 --robots {input.robots} --sets {params.sets} --primitives {input.primitives}"
         " --out {output.png} > {log} 2>&1"
@@ -117,22 +135,23 @@ rule convergence:
     input:
         convergence_inputs,
     output:
-        png=report("results/figures/convergence.png", caption=caption("convergence"), category="Supplementary"),
-        pdf="results/figures/convergence.pdf",
+        png=report("{root}figures/convergence.png", caption=caption("convergence"), category="Supplementary"),
+        pdf="{root}figures/convergence.pdf",
     params:
         code=FIGURE_CODE,
     log:
-        "results/logs/convergence.log",
+        "{root}logs/convergence.log",
     shell:
         "modexp figure convergence --primitives {input} --out {output.png} > {log} 2>&1"
 
 
+def study_figures(root):
+    """A study's figures (Figs 7-11, the budget's and the learning curves; Fig. 12 is the plain study's)."""
+    return ([f"{root}figures/{name}.png" for name in ("fig07", "fig09", "fig10", "fig10_budget", "convergence")]
+            + [f"{root}figures/fig08_{robot}_{broken}.png" for robot, broken in examples(root)]
+            + ([f"{root}figures/fig11.png"] if fig11_rows(root) else []))
+
+
 rule figures:
     input:
-        "results/figures/fig07.png",
-        [f"results/figures/fig08_{robot}_{broken}.png" for robot, broken in EXAMPLES],
-        "results/figures/fig09.png",
-        "results/figures/fig10.png",
-        "results/figures/fig10_budget.png",
-        "results/figures/fig11.png" if FIG11 else [],
-        "results/figures/convergence.png",
+        study_figures(study.PLAIN),

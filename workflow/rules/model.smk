@@ -1,24 +1,39 @@
-# Stage 1: robot file -> MuJoCo model of the robot in the scene, and its schematic.
-MODEL_PHYSICS = tuple(k for k in config["physics"] if k != "backend")  # the model file is the same on either backend
+# Stage 1: robot file -> MuJoCo model of the robot at the start on the open floor (what learning
+# reads), its schematic, and the robot in the scene (with the obstacles: what the planner reads).
 
 
 rule model:
     input:
         robot=robot_file,
     output:
-        xml="results/models/{robot}.xml",
-        schematic="results/models/{robot}.png",
+        xml="{root}models/{robot}.xml",
+        schematic="{root}models/{robot}.png",
     params:
-        settings=lambda wildcards: settings("module", "servo", scene=("start", "obstacles"), physics=MODEL_PHYSICS),
-        code=code_hash("model", "schematic"),
+        settings=stage_settings("model"),
+        code=stage_code("model"),
     log:
-        "results/logs/model/{robot}.log",
+        "{root}logs/model/{robot}.log",
     shell:
         "modexp model --robot {input.robot} --settings {params.settings:q}"
         " --xml {output.xml} --schematic {output.schematic} > {log} 2>&1"
+
+
+rule scene:
+    input:
+        robot=robot_file,
+    output:
+        "{root}scenes/{robot}.xml",
+    params:
+        settings=stage_settings("scene"),
+        code=stage_code("scene"),
+    log:
+        "{root}logs/scene/{robot}.log",
+    shell:
+        "modexp model --robot {input.robot} --settings {params.settings:q} --xml {output} > {log} 2>&1"
 
 
 rule models:
     input:
         expand("results/models/{robot}.xml", robot=MODELLED),
         expand("results/models/{robot}.png", robot=MODELLED),
+        expand("results/scenes/{robot}.xml", robot=STUDY),

@@ -11,7 +11,7 @@ RENDER_SETTINGS = settings("module", "cpg", "scene", "render", rrt=("d_goal",))
 
 rule render_plan:
     input:
-        model="results/models/{robot}.xml",
+        model="results/scenes/{robot}.xml",
         plan="results/trials/{robot}/{strategy}/{broken}.json",
     output:
         mp4="results/videos/plans/{robot}/{strategy}/{broken}.mp4",
@@ -35,7 +35,7 @@ rule render_plan:
 
 rule render_fig11:
     input:
-        model="results/models/{robot}.xml",
+        model="results/scenes/{robot}.xml",
         predefined="results/primitives/{robot}/predefined.json",
         adapted="results/primitives/{robot}/adapted/{broken}.json",
         taskbased="results/primitives/{robot}/taskbased/{broken}.json",

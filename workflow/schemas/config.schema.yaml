@@ -184,6 +184,7 @@ properties:
       goal_bias: {type: number, minimum: 0, maximum: 1, default: 0.2, description: "share of q_rand placed on the goal; calibrated (0.1-0.35 tried): more traps the tree at the wall, less misses the goal"}
       goal_on_path: {type: boolean, default: true, description: "true: the goal counts when the new edge's pivot passes through the goal region, and the plan's last primitive is cut there; false: only where the primitive ends, as Algorithm 1 is written"}
       cache: {type: boolean, default: true, description: "do not simulate a node's expansion with the same primitive twice (plans are identical either way)"}
+      exhausted: {enum: [skip, keep], default: skip, description: "skip: q_near (goal-biased draws included) is the nearest node that is not exhausted, one with a primitive neither in the tree from it nor infeasible from it (Cheng and LaValle, ICRA 2002: resolution-complete for a finite set of controls); when all are, the nearest of all; keep: exhausted nodes are chosen as any other (the planner before issue 25). Random CPG settings (p_random) apply to the node chosen either way"}
       examples:
         description: "failure sets per robot whose trees Fig. 8 draws (always evaluated; robots outside robots are skipped)"
         type: object
@@ -233,13 +234,15 @@ properties:
     properties:
       robot: {$ref: "#/definitions/name", default: quadropod, description: "the physical robot (the paper's hardware robot in Fig. 13; which one Fig. 12 used is not said)"}
       tau: {type: number, exclusiveMinimum: 0, default: 30.0, description: "seconds of motion whose travelled distance is the cost (paper: 30)"}
-      iterations: {type: integer, minimum: 1, default: 80, description: "PSO iterations on the physical robot (paper: Fig. 12 shows 80)"}
+      trials: {type: integer, minimum: 1, default: 80, description: "evaluations (trials of tau) on each physical robot: the paper's 80 iterations took ~40 minutes, one 30 s trial each"}
+      update: {enum: [asynchronous, synchronous], default: asynchronous, description: "PSO on the robot: asynchronous, a particle moves right after its own trial (one trial an iteration, as the paper's timing has it); synchronous, the whole swarm (pso.particles trials) an iteration, trials a multiple of it"}
+      supplement: {type: integer, minimum: 0, default: 0, description: "trials of the supplementary long run, synchronous (docs/fig12/supplement: 1600, 20 particles x 80 iterations, where the physical robots' optima lie): results/figures/fig12_supplement.png; 0: not run"}
       nominal_iterations: {type: integer, minimum: 1, default: 100, description: "PSO iterations of each simulation run for the simulation's best (the paper's budget)"}
       nominal_seeds: {type: integer, minimum: 1, default: 3, description: "PSO runs in simulation, nominal and randomised each; the simulation's best is the best of them, as one run can end at half what others find (issue 19: 1 of 4 runs at tau 30 s); 3 make all three poor unlikely (~2 %) and keep the stage within 20 minutes on 2 cores"}
       initialise: {enum: [best, personal_bests], default: personal_bests, description: "the physical swarm's start: personal_bests, the simulation runs' best final personal bests, one per particle (the paper's \"best solutions\"); best, one particle at the simulation's best and the rest random, which held the swarm there for 24-36 iterations (issue 19); the two tie at tau 2 s"}
       ensemble: {type: integer, minimum: 1, default: 10, description: "perturbed worlds of the domain-randomised simulation, drawn apart from the physical robots: each PSO iteration runs in one in turn, and the runs' personal bests are ranked by their mean over all"}
       seeds: {type: integer, minimum: 1, default: 3, description: "physical robots (one perturbation draw each) x PSO seeds, for mean and spread"}
-      reset_time: {type: number, minimum: 0, default: 10.0, description: "seconds per evaluation to stop the robot and put it back by hand (the robot-time axis)"}
+      reset_time: {type: number, minimum: 0, default: 0.0, description: "seconds per trial beside tau on the robot-time axis: none, as the paper's 80 iterations in ~40 minutes and 25 in ~13 say"}
       perturbation:
         description: "the physical robot: normal relative spreads, or absolute where a unit is given"
         type: object

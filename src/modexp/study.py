@@ -1,0 +1,218 @@
+"""A study's stages as the workflow runs them: what each stage reads, where its outputs live,
+the named scenarios of a study, and the outputs scenarios share.
+
+A scenario is the study's config with an overlay merged (config `scenarios`). Each stage of a
+scenario has a key: the hash of the settings it reads, the code it runs, the software that
+runs it and the keys of the stages it reads from (the robot file's bytes for the models). Two
+scenarios whose keys for a stage are equal share its outputs, found here without anything
+declared by hand: a stage's outputs live under the root of the first study that needs them,
+the plain study (results/) first, then the scenarios in the order the config names them.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import re
+from dataclasses import dataclass, field
+from importlib import metadata
+from pathlib import Path
+
+from .config import ConfigError, KIND, check, follow_robots, merge, resolve_robot_dirs, robot_path, schema_problem
+
+PLAIN = "results/"
+SCENARIO_ROOT = "results/scenarios/"
+NAME = re.compile(r"[A-Za-z0-9_-]+")
+MODEL_PHYSICS = ("timestep", "integrator", "cone", "friction")  # the model file is the same on either backend
+
+
+@dataclass(frozen=True)
+class Stage:
+    """What a stage reads of the config: whole sections, and some keys of others (`parts`;
+    `None` for every key of a section but `figure-only` ones), and the CLI command it runs."""
+    sections: tuple = ()
+    parts: dict = field(default_factory=dict)
+    command: str = ""
+    upstream: tuple = ()  # the stages whose outputs it reads ("primitives": the strategy's)
+
+
+LEARN = ("seed", "module", "cpg", "pso")
+PREDEFINED = {"physics": ("backend",), "primitives": ("predefined", "virtual_goal")}  # the task-based keys do not rerun r and a
+STAGES = {
+    "model": Stage(("module", "servo"), {"scene": ("start",), "physics": MODEL_PHYSICS}, "cli:cmd_model"),
+    # the robot in the scene, for the planner; learning never reaches the obstacles, so it
+    # runs on the model above and a change of the scene reruns no learning
+    "scene": Stage(("module", "servo"), {"scene": ("start", "obstacles"), "physics": MODEL_PHYSICS}, "cli:cmd_model"),
+    "predefined": Stage(LEARN, PREDEFINED, "cli:_learn", ("model",)),
+    "adapted": Stage(LEARN, PREDEFINED, "cli:_learn", ("model", "predefined")),
+    "taskbased": Stage(LEARN, {"physics": ("backend",), "primitives": ("taskbased", "taskbased_learner")},
+                       "cli:_learn", ("model",)),
+    # rrt: every key but the Fig. 8 examples (adding an example must not rerun every evaluation)
+    "evaluate": Stage(("seed", "module", "cpg", "scene"), {"primitives": ("virtual_goal",), "rrt": None,
+                                                            "physics": ("backend",)},
+                      "cli:cmd_evaluate", ("scene", "primitives")),
+    "execute": Stage(("seed", "module", "cpg"), {"primitives": ("virtual_goal",), "physics": ("backend",)},
+                     "cli:cmd_execute", ("model", "primitives")),
+}
+NOT_READ = {"rrt": ("examples",)}
+SIMULATING = ("predefined", "adapted", "taskbased", "evaluate", "execute")
+
+
+def settings(config: dict, sections=(), parts=None) -> str:
+    """The config sections a stage reads, as one JSON string (a rule's params), so a stage
+    reruns only when what it reads changes."""
+    chosen = {key: config[key] for key in sections}
+    for key, keys in (parts or {}).items():
+        keys = [k for k in config[key] if k not in NOT_READ.get(key, ())] if keys is None else keys
+        chosen[key] = {k: config[key][k] for k in keys}
+    return json.dumps(chosen, sort_keys=True)
+
+
+def stage_settings(config: dict, stage: str) -> str:
+    return settings(config, STAGES[stage].sections, STAGES[stage].parts)
+
+
+def software(config: dict) -> str:
+    """The versions of the packages whose numbers a simulating stage's results depend on: a
+    new MuJoCo or numpy reruns them (a rule's param), and the results record them."""
+    names = ["mujoco", "numpy"] + (["mujoco-warp", "warp-lang"] if config["physics"]["backend"] == "warp" else [])
+    versions = {}
+    for name in names:
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            versions[name] = None
+    return json.dumps(versions, sort_keys=True)
+
+
+def scenario_configs(config: dict, root: Path, overlays_given: dict) -> dict[str, dict]:
+    """Each study's config by its root: the plain study's (results/), then each scenario's,
+    its overlay merged on the plain one and checked as the plain one is; an error names the
+    scenario and the key."""
+    from snakemake.utils import validate
+
+    schema = Path(root) / "workflow/schemas/config.schema.yaml"
+    studies = {PLAIN: config}
+    for name, overlay in (config.get("scenarios") or {}).items():
+        where = f"scenarios.{name}"
+        if not NAME.fullmatch(name):
+            raise ConfigError(f"{where}: a scenario's name is letters, digits, - and _ (it names a folder)")
+        if not isinstance(overlay, dict):
+            raise ConfigError(f"{where}: an overlay is a mapping of config sections, not {type(overlay).__name__}")
+        if "scenarios" in overlay:
+            raise ConfigError(f"{where}.scenarios: a scenario cannot hold scenarios")
+        merged = merge(config, overlay)
+        merged["scenarios"] = {}
+        if "robot_dir" in overlay:
+            merged["robot_dir"] = overlay["robot_dir"]
+        problem = schema_problem(merged, schema)
+        if problem:
+            raise ConfigError(f"{where}: {problem}")
+        validate(merged, str(schema))
+        try:
+            follow_robots(merged, merge(overlays_given, overlay))
+            if "robot_dir" in overlay:
+                resolve_robot_dirs(merged, root)
+            check(merged)
+        except ConfigError as err:
+            raise ConfigError(f"{where}: {err}") from None
+        studies[f"{SCENARIO_ROOT}{name}/"] = merged
+    return studies
+
+
+PATHS = {
+    "model": "{root}models/{robot}.xml",
+    "scene": "{root}scenes/{robot}.xml",
+    "predefined": "{root}primitives/{robot}/predefined.json",
+    "adapted": "{root}primitives/{robot}/adapted/{broken}.json",
+    "taskbased": "{root}primitives/{robot}/taskbased/{broken}.json",
+    "evaluate": "{root}trials/{robot}/{strategy}/{broken}.csv",
+    "execute": "{root}primitives/{robot}/executed/{strategy}/{broken}.json",
+}
+
+
+class Studies:
+    """The plain study and its scenarios, with each stage's key and the root that holds its outputs."""
+
+    def __init__(self, configs: dict[str, dict], code: dict[str, str]):
+        self.configs = configs
+        self.code = code  # a stage's code hash by its command
+        self._keys: dict = {}
+        self._holder: dict = {}
+
+    def key(self, root: str, stage: str, robot: str, strategy: str | None = None) -> str:
+        """The hash of all a stage's outputs of one robot depend on (per strategy for the runs)."""
+        memo = (root, stage, robot, strategy)
+        if memo not in self._keys:
+            config, spec = self.configs[root], STAGES[stage]
+            parts = {"stage": stage, "settings": stage_settings(config, stage), "code": self.code[spec.command]}
+            if stage in SIMULATING:
+                parts["software"] = software(config)
+            if stage in ("model", "scene"):
+                parts["robot"] = hashlib.sha256(robot_path(config, robot).read_bytes()).hexdigest()
+            for up in spec.upstream:
+                if up == "primitives":
+                    parts[up] = self.key(root, KIND[strategy], robot)
+                else:
+                    parts[up] = self.key(root, up, robot)
+            self._keys[memo] = hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()
+        return self._keys[memo]
+
+    def holder(self, root: str, stage: str, robot: str, strategy: str | None = None) -> str:
+        """The first study (plain first) whose key for the stage equals `root`'s: it holds the outputs."""
+        memo = (root, stage, robot, strategy)
+        if memo not in self._holder:
+            mine = self.key(root, stage, robot, strategy)
+            self._holder[memo] = next(other for other in self.configs
+                                      if _has(self.configs[other], robot)
+                                      and self.key(other, stage, robot, strategy) == mine)
+        return self._holder[memo]
+
+    def path(self, root: str, stage: str, robot: str, broken: str = "none", strategy: str | None = None) -> str:
+        """Where `root`'s study finds a stage's output for a robot (and failure set, strategy)."""
+        if stage == "primitives":  # the file a strategy plans with
+            stage = KIND[strategy]
+            strategy = None
+        holder = self.holder(root, stage, robot, strategy if stage in ("evaluate", "execute") else None)
+        return PATHS[stage].format(root=holder, robot=robot, broken=broken, strategy=strategy)
+
+
+def _has(config: dict, robot: str) -> bool:
+    """Whether a study models the robot (its robot files can differ: robot_dir)."""
+    try:
+        robot_path(config, robot)
+    except Exception:
+        return False
+    return True
+
+
+def runtime(stage: str, config: dict, modules: int, threads: int, attempt: int) -> int:
+    """Minutes a cluster job of one failure set asks for: the measured per-set time of the
+    paper study (docs/timings.md: 27-28 s to learn, 10-19 s to evaluate a Lizard set on 2
+    threads) scaled by the budget, the robot's size and the threads, five times over, plus
+    the job's start; each retry asks for as much again."""
+    tau = config["cpg"]["tau"] / 2.0
+    size = modules / 14 * 2 / max(threads, 1)
+    if stage in ("predefined", "adapted", "taskbased"):
+        seconds = 30 * config["pso"]["particles"] * config["pso"]["iterations"] / 2000 * tau * size
+    elif stage == "evaluate":
+        k = config["rrt"]["k_extended"] or 2 * config["rrt"]["k_max"]
+        seconds = 20 * config["rrt"]["runs"] / 20 * k / 300 * tau * size
+    else:
+        seconds = 5
+    return attempt * (2 + math.ceil(5 * seconds / 60))
+
+
+def memory(attempt: int) -> int:
+    """MB a job asks for: the heavy jobs peak at 150-340 MB (docs/timings.md); each retry doubles it."""
+    return 1000 * 2 ** (attempt - 1)
+
+
+def compare(summaries: dict):
+    """Every scenario's summary rows in one table, the scenario's name first."""
+    import pandas as pd
+
+    frames = [summary.assign(scenario=name) for name, summary in summaries.items()]
+    table = pd.concat(frames, ignore_index=True)
+    return table[["scenario"] + [c for c in table.columns if c != "scenario"]]
