@@ -149,7 +149,7 @@ def cmd_tables(args) -> None:
     table = sratio.sratio(trials)
     speed = sratio.speeds([read_json(path, "trials") for path in args.details])
     rrt = _settings(args.settings)["rrt"]
-    tables = {"sratio": table, "summary": sratio.summary(table, speed), "fig10": sratio.curve(table), "speed": speed,
+    tables = {"sratio": table, "summary": sratio.summary(table, speed, trials), "fig10": sratio.curve(table), "speed": speed,
               "trials": trials, "budget": sratio.budget(trials, rrt["k_max"], k_extended(rrt))}
     for name, frame in tables.items():
         with atomic_path(f"{args.out_dir}/{name}.csv") as tmp:

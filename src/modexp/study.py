@@ -150,7 +150,7 @@ class Studies:
             if stage in SIMULATING:
                 parts["software"] = software(config)
             if stage in ("model", "scene"):
-                parts["robot"] = hashlib.sha256(robot_path(config, robot).read_bytes()).hexdigest()
+                parts["robot"] = digest(robot_path(config, robot))
             for up in spec.upstream:
                 if up == "primitives":
                     parts[up] = self.key(root, KIND[strategy], robot)
@@ -176,6 +176,11 @@ class Studies:
             strategy = None
         holder = self.holder(root, stage, robot, strategy if stage in ("evaluate", "execute") else None)
         return PATHS[stage].format(root=holder, robot=robot, broken=broken, strategy=strategy)
+
+
+def digest(path) -> str:
+    """A file's bytes as a hash: what a stage reads of a robot file, wherever it lies."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
 
 
 def _has(config: dict, robot: str) -> bool:

@@ -47,16 +47,18 @@ def of(wildcards):
     return STUDIES.configs[wildcards.root]
 
 
-def robot_input(root, robot):
-    """A study's robot file, relative to the working directory when inside it, so a study
-    copied or moved with its robots (a checkout run in place) reruns nothing."""
-    path = robot_path(STUDIES.configs[root], robot)
-    relative = os.path.relpath(path)
-    return relative if not relative.startswith("..") else str(path)
+# A robot file is read by its bytes, not its path: a rule takes its digest as a param (a
+# changed file reruns what reads it) and its path as a param of the output (Snakemake does not
+# compare those), so a study or checkout copied or moved elsewhere reruns nothing.
+def robot_files(robots):
+    """Params of a rule that reads the robot files of `robots(wildcards)`: their digests and paths."""
+    def paths(wildcards):
+        return [robot_path(STUDIES.configs[wildcards.get("root", study.PLAIN)], robot) for robot in robots(wildcards)]
+    return {"robots": lambda wildcards: [study.digest(path) for path in paths(wildcards)],
+            "robot_files": lambda wildcards, output: " ".join(map(str, paths(wildcards)))}
 
 
-def robot_file(wildcards):
-    return robot_input(wildcards.root, wildcards.robot)
+ROBOT_FILE = robot_files(lambda wildcards: [wildcards.robot])
 
 
 def stage_settings(stage):
@@ -92,6 +94,13 @@ def memory(wildcards, attempt):
     return study.memory(attempt)
 
 
+# config `shard`: failure sets per cluster job, through Snakemake's job groups (one group per
+# per-set stage; --group-components on the command line wins); a local run ignores groups, and
+# the results never depend on it (one job, one failure set, one output).
+if workflow.group_settings is not None:
+    workflow.group_settings.group_components = {
+        **{group: config["shard"] for group in ("adapted", "taskbased", "evaluate")},
+        **workflow.group_settings.group_components}
 GPU = {"gpu": 1} if config["physics"]["backend"] == "warp" else {}
 _ROBOTS = {study.PLAIN: ROBOTS}
 

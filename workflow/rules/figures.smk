@@ -41,17 +41,16 @@ rule study_record:
 
 
 rule fig07:
-    input:
-        lambda w: [robot_input(w.root, robot) for robot in study_robots(of(w))],
     output:
         png=report("{root}figures/fig07.png", caption=caption("fig07"), category="Figures"),
         pdf="{root}figures/fig07.pdf",
     params:
+        **robot_files(lambda w: study_robots(of(w))),
         code=FIGURE_CODE,
     log:
         "{root}logs/fig07.log",
     shell:
-        "modexp figure fig07 --robots {input} --out {output.png} > {log} 2>&1"
+        "modexp figure fig07 --robots {params.robot_files} --out {output.png} > {log} 2>&1"
 
 
 rule fig08:
@@ -117,17 +116,17 @@ rule fig10_budget:
 rule fig11:
     input:
         primitives=fig11_inputs,
-        robots=lambda w: [robot_input(w.root, robot) for robot in fig11_rows(w.root)],
     output:
         png=report("{root}figures/fig11.png", caption=caption("fig11"), category="Figures"),
         pdf="{root}figures/fig11.pdf",
     params:
+        **robot_files(lambda w: list(fig11_rows(w.root))),
         sets=lambda w: " ".join(fig11_rows(w.root).values()),
         code=FIGURE_CODE,
     log:
         "{root}logs/fig11.log",
     shell:
-        "modexp figure fig11 --robots {input.robots} --sets {params.sets} --primitives {input.primitives}"
+        "modexp figure fig11 --robots {params.robot_files} --sets {params.sets} --primitives {input.primitives}"
         " --out {output.png} > {log} 2>&1"
 
 

@@ -17,8 +17,6 @@ rule predefined:
         runtime=runtime("predefined"),
         mem_mb=memory,
         **GPU,
-    group:
-        "learn"
     log:
         "{root}logs/predefined/{robot}.log",
     benchmark:
@@ -44,7 +42,7 @@ rule adapted:
         mem_mb=memory,
         **GPU,
     group:
-        "learn"
+        "adapted"
     log:
         "{root}logs/adapted/{robot}/{broken}.log",
     benchmark:
@@ -69,7 +67,7 @@ rule taskbased:
         mem_mb=memory,
         **GPU,
     group:
-        "learn"
+        "taskbased"
     log:
         "{root}logs/taskbased/{robot}/{broken}.log",
     benchmark:

@@ -3,33 +3,31 @@
 
 
 rule model:
-    input:
-        robot=robot_file,
     output:
         xml="{root}models/{robot}.xml",
         schematic="{root}models/{robot}.png",
     params:
+        **ROBOT_FILE,
         settings=stage_settings("model"),
         code=stage_code("model"),
     log:
         "{root}logs/model/{robot}.log",
     shell:
-        "modexp model --robot {input.robot} --settings {params.settings:q}"
+        "modexp model --robot {params.robot_files} --settings {params.settings:q}"
         " --xml {output.xml} --schematic {output.schematic} > {log} 2>&1"
 
 
 rule scene:
-    input:
-        robot=robot_file,
     output:
         "{root}scenes/{robot}.xml",
     params:
+        **ROBOT_FILE,
         settings=stage_settings("scene"),
         code=stage_code("scene"),
     log:
         "{root}logs/scene/{robot}.log",
     shell:
-        "modexp model --robot {input.robot} --settings {params.settings:q} --xml {output} > {log} 2>&1"
+        "modexp model --robot {params.robot_files} --settings {params.settings:q} --xml {output} > {log} 2>&1"
 
 
 rule models:

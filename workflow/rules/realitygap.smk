@@ -1,42 +1,42 @@
 # Stage 5: Fig. 12, learning on the "physical" robot (paper Sec. V-B), a perturbed simulation.
-REALITY_SETTINGS = ("seed", "module", "servo", "physics", "cpg", "pso", "scene", "reality")
+# the physical robot runs on the open floor from the scene's start: the obstacles are not read
+REALITY_SETTINGS = ("seed", "module", "servo", "physics", "cpg", "pso", "reality")
 # The supplement's long run (reality.supplement trials) is built with Fig. 12 only when the config asks for it.
+REALITY_ROBOT = robot_files(lambda wildcards: [config["reality"]["robot"]])
 FIG12_SUPPLEMENT = ["results/figures/fig12_supplement.png"] if config["reality"]["supplement"] else []
 
 
 rule realitygap:
-    input:
-        robot=str(robot_path(config, config["reality"]["robot"])),
     output:
         report("results/tables/fig12.csv", caption=caption("fig12_table"), category="Tables"),
     params:
-        settings=lambda wildcards: settings(*REALITY_SETTINGS),
-        code=code_hash("realitygap"),
+        **REALITY_ROBOT,
+        settings=lambda wildcards: settings(*REALITY_SETTINGS, scene=("start",)),
+        code=code_hash("cli:cmd_realitygap", package=PACKAGE),
     threads: config["threads"]
     log:
         "results/logs/realitygap.log",
     benchmark:
         "results/benchmarks/realitygap.tsv"
     shell:
-        "modexp realitygap --robot {input.robot} --settings {params.settings:q} --threads {threads}"
+        "modexp realitygap --robot {params.robot_files} --settings {params.settings:q} --threads {threads}"
         " --out {output} 2> {log}"
 
 
 rule realitygap_supplement:
-    input:
-        robot=str(robot_path(config, config["reality"]["robot"])),
     output:
         report("results/tables/fig12_supplement.csv", caption=caption("fig12_supplement_table"), category="Tables"),
     params:
-        settings=lambda wildcards: settings(*REALITY_SETTINGS),
-        code=code_hash("realitygap"),
+        **REALITY_ROBOT,
+        settings=lambda wildcards: settings(*REALITY_SETTINGS, scene=("start",)),
+        code=code_hash("cli:cmd_realitygap", package=PACKAGE),
     threads: config["threads"]
     log:
         "results/logs/realitygap_supplement.log",
     benchmark:
         "results/benchmarks/realitygap_supplement.tsv"
     shell:
-        "modexp realitygap --supplement --robot {input.robot} --settings {params.settings:q} --threads {threads}"
+        "modexp realitygap --supplement --robot {params.robot_files} --settings {params.settings:q} --threads {threads}"
         " --out {output} 2> {log}"
 
 
