@@ -1,12 +1,11 @@
 """The paper study's cost, projected from measured job times.
 
-Reads the Snakemake benchmark files of a run (`results/benchmarks`: wall seconds per job) of the
-sharded stages, divides each shard job's time by its number of failure sets (the workflow's own
-shards of the run's config), and multiplies the mean time per set of each robot and stage by the
+Reads the Snakemake benchmark files of a run (`results/benchmarks`: wall seconds per job, one
+job per failure set) of the per-set stages, and multiplies the mean time per set of each robot and stage by the
 paper study's sets (config/config.yaml: 470 Lizard, 130 Quadropod), one job at a time on the
 run's `threads` cores. Measure on a quiet machine, e.g. level-3 sets, the paper's majority:
 
-  printf 'failures: {levels: [3], sample: 4}\\nshard: 4\\n' > /tmp/estimate.yaml
+  printf 'failures: {levels: [3], sample: 4}\\n' > /tmp/estimate.yaml
   snakemake learn trials --cores 2 --configfile /tmp/estimate.yaml -d /tmp/estimate
   python benchmarks/study_estimate.py --results /tmp/estimate/results --configfile /tmp/estimate.yaml
 """
@@ -26,19 +25,18 @@ STAGES = {"adapted": "adapted", "taskbased": "taskbased", "evaluate r": "evaluat
 
 
 def per_set_seconds(results: Path, config: dict, robot: str, stage: str) -> float:
-    """Mean wall seconds per failure set of the stage's shard jobs in a run."""
-    sets, size = study_sets(config, robot), config["shard"]
+    """Mean wall seconds per failure set of the stage's jobs in a run."""
+    sets = study_sets(config, robot)
     folder = results / "benchmarks" / STAGES[stage].format(robot=robot)
     if "{robot}" not in STAGES[stage]:
         folder = folder / robot
-    seconds = count = 0
-    for k in range(0, len(sets), size):
-        tsv = folder / (f"shard{k // size}.tsv" if size > 1 else f"{sets[k]}.tsv")
+    seconds = 0.0
+    for broken in sets:
+        tsv = folder / f"{broken}.tsv"
         if not tsv.is_file():
             raise SystemExit(f"{tsv}: no benchmark file; run the stage first (see --help)")
         seconds += float(pd.read_csv(tsv, sep="\t")["s"].iloc[-1])
-        count += len(sets[k:k + size])
-    return seconds / count
+    return seconds / len(sets)
 
 
 def main() -> None:
@@ -50,7 +48,7 @@ def main() -> None:
     run = load(ROOT, *[Path(f).resolve() for f in args.configfile])
     paper = load(ROOT)
     total = 0.0
-    print(f"measured: {args.results}, {run['threads']} threads per job, shards of {run['shard']}")
+    print(f"measured: {args.results}, {run['threads']} threads per job")
     for robot in paper["robots"]:
         n = len(study_sets(paper, robot))
         for stage in STAGES:

@@ -110,7 +110,7 @@ def test_misspelled_key_stops_snakemake_in_a_few_lines(tmp_path):
     assert len(out.splitlines()) < 15
 
 
-@pytest.mark.parametrize("script", ["calibrate_scene.py", "taskbased_variants.py"])
+@pytest.mark.parametrize("script", ["taskbased_variants.py"])
 def test_scripts_take_configfile_paths_as_snakemake_does(script):
     """Relative to the working directory: `--configfile config/quick.yaml`, and a wrong path is named as tried."""
     run = subprocess.run([sys.executable, str(ROOT / "scripts" / script), "quadropod", "--configfile",

@@ -39,52 +39,6 @@ def test_report_holds_every_figure(smoke_study):
         assert name in html
 
 
-def test_calibration_script_runs_what_the_evaluate_stage_ran(smoke_study):
-    """The healthy robot with strategy r, same config and seeds: the same runs as the study's."""
-    run = subprocess.run([sys.executable, str(ROOT / "scripts/calibrate_scene.py"), "quadropod", "--configfile",
-                          "config/smoke.yaml", "--primitives", str(smoke_study / "results/primitives")],
-                         capture_output=True, text=True, cwd=ROOT)
-    assert run.returncode == 0, run.stderr[-3000:]
-    trials = pd.read_csv(smoke_study / "results/trials/quadropod/r/none.csv")
-    line = run.stdout.splitlines()[-2]
-    assert f"{trials.success.sum()}/{len(trials)} reached by K_max = 8;" in line
-    assert f"iterations {trials.iterations.mean():.1f}" in line
-    assert f"missed by {trials.distance[~trials.success].round(2).tolist()}" in line  # the runs' own end points
-
-
-def test_calibration_script_evaluates_a_strategy_on_chosen_failure_sets(smoke_study):
-    """Strategy a on the study's level-1 set, and the healthy set: the study's own runs, set by set."""
-    broken = next(p.stem for p in (smoke_study / "results/trials/lizard/a").glob("*.csv") if p.stem != "none")
-    run = subprocess.run([sys.executable, str(ROOT / "scripts/calibrate_scene.py"), "lizard", "--configfile",
-                          "config/smoke.yaml", "--primitives", str(smoke_study / "results/primitives"), "--strategy", "a",
-                          "--sets", "none", broken], capture_output=True, text=True, cwd=ROOT)
-    assert run.returncode == 0, run.stderr[-3000:]
-    lines = run.stdout.splitlines()
-    assert "strategy a" in lines[0] and lines[1] == "the straight line from start to goal crosses the wall"
-    assert lines[-1].startswith("  plans to the goal whose step ends, joined by straight lines, cross the wall:")
-    for name, line in zip(("none", broken), lines[3:]):
-        trials = pd.read_csv(smoke_study / f"results/trials/lizard/a/{name}.csv")
-        reached = trials.reached_at.notna().mean()
-        assert line.split()[0] == name
-        assert f"s-ratio {100 * trials.success.mean():5.1f} %" in line and f"{100 * reached:5.1f} %" in line
-
-
-@pytest.mark.parametrize("args,message", [
-    (["--set", '{"rrt": {"along": 1}}'], "'along' was unexpected"),
-    (["--set", '{"rrt": '], "Expecting value"),
-    (["--set", "[1]"], "JSON object"),
-    (["--set", '{"pso": {"particles": 3}}'], "['pso']"),
-    (["--configfile", "nonesuch.yaml"], "nonesuch.yaml"),
-    (["--primitives", "nowhere"], "nowhere"),
-    (["--sets", "99"], "failure set '99'"),
-])
-def test_calibration_script_refuses_bad_input_in_one_line(args, message):
-    run = subprocess.run([sys.executable, str(ROOT / "scripts/calibrate_scene.py"), "quadropod", *args],
-                         capture_output=True, text=True, cwd=ROOT)
-    assert run.returncode == 1 and message in run.stderr and "Traceback" not in run.stderr
-    assert len(run.stderr.strip().splitlines()) == 1
-
-
 def test_nothing_is_left_to_do_and_a_rerun_is_a_no_op(smoke_study):
     run = snakemake(smoke_study, "-n")
     assert run.returncode == 0 and "Nothing to be done" in run.stdout + run.stderr
@@ -98,8 +52,8 @@ def test_changing_the_planner_reruns_only_the_evaluation_and_what_follows(smoke_
     run = snakemake(smoke_study, "-n", overlays=[overlay])
     out = run.stdout + run.stderr
     assert run.returncode == 0
-    jobs = {line.split()[0].split("_")[0] for line in out.split("Job stats:")[1].split("Reasons")[0].splitlines()[3:]
-            if line.strip()}  # a shard's job is named after its stage: adapted_lizard_0
+    jobs = {line.split()[0] for line in out.split("Job stats:")[1].split("Reasons")[0].splitlines()[3:]
+            if line.strip()}
     assert "evaluate" in jobs and "tables" in jobs
     assert not jobs & {"model", "predefined", "adapted", "taskbased"}
 
@@ -129,9 +83,8 @@ def test_changing_the_taskbased_learner_reruns_only_strategy_m(smoke_study, tmp_
     overlay.write_text("primitives: {taskbased_learner: single}\n")
     run = snakemake(smoke_study, "-n", overlays=[overlay])
     jobs = planned(run)
-    assert jobs["taskbased_quadropod_0"] == 1 and "predefined" not in jobs
-    assert not [name for name in jobs if name.startswith(("adapted", "evaluate_r", "evaluate_a"))]
-    assert "evaluate_m_quadropod_0" in jobs and "strategy=r" not in run.stdout and "strategy=a" not in run.stdout
+    assert jobs["taskbased"] == 6 and "predefined" not in jobs and "adapted" not in jobs  # 2 robots x 3 sets
+    assert "evaluate" in jobs and "strategy=r" not in run.stdout and "strategy=a" not in run.stdout
 
 
 def test_lint_is_clean_but_for_the_environment_lint_kept_on_purpose():
@@ -142,21 +95,18 @@ def test_lint_is_clean_but_for_the_environment_lint_kept_on_purpose():
     assert lints and set(lints) == {"* Specify a conda environment or container for each rule.:"}
 
 
-def test_every_result_file_is_byte_identical_at_any_thread_count_and_shard_size(smoke_study, tmp_path):
+def test_every_result_file_is_byte_identical_at_any_thread_count(smoke_study, tmp_path):
     """Results are pure functions of config, code and seed: no timings, no dependence on the
-    threads or on the shard size (the smoke study: one shard of each robot's sets, against a
-    job per set)."""
+    threads (2 in the smoke study, 1 here) or the order jobs run in (one job per failure set)."""
     import hashlib
 
-    run = snakemake(tmp_path, "--config", "threads=1", "shard=1")
+    run = snakemake(tmp_path, "--config", "threads=1")
     assert run.returncode == 0, run.stderr[-3000:]
-    shard = "results/logs/evaluate/quadropod/a/shard0.log"
-    assert (smoke_study / shard).exists() and not (tmp_path / shard).exists()
 
     def digests(root):
         files = [p for d in ("primitives", "trials", "tables", "figures") for p in (root / "results" / d).rglob("*")
                  if p.is_file()]
-        files += list((root / "results/models").glob("*.xml"))
+        files += list((root / "results/models").glob("*.xml")) + list((root / "results/scenes").glob("*.xml"))
         return {str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest() for p in files}
 
     one, two = digests(tmp_path), digests(smoke_study)

@@ -255,8 +255,8 @@ def fig12_reality(table, png) -> None:
     top.set_xlabel("robot time [min]", fontsize=8)
     pso = ("asynchronous PSO, one trial an iteration" if per_iteration == 1
            else f"synchronous PSO, {per_iteration} trials an iteration")
-    ax.legend(fontsize=7, title_fontsize=7, loc="lower right",
-              title=f"{pso}; mean and range over {table.seed.nunique()} physical robots")
+    ax.legend(fontsize=7, title_fontsize=7, loc="best",
+              title=f"{pso}\nmean and range over {table.seed.nunique()} physical robots")
     fig.tight_layout()
     save(fig, png)
 

@@ -178,6 +178,14 @@ class Studies:
         return PATHS[stage].format(root=holder, robot=robot, broken=broken, strategy=strategy)
 
 
+EXECUTION = ("threads", "shard")  # how a study runs, not what it computes
+
+
+def recorded(config: dict) -> dict:
+    """The config recorded beside a study's results: all but how it was run."""
+    return {key: value for key, value in config.items() if key not in EXECUTION}
+
+
 def digest(path) -> str:
     """A file's bytes as a hash: what a stage reads of a robot file, wherever it lies."""
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]

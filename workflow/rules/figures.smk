@@ -32,7 +32,7 @@ rule study_record:
     output:
         "{root}study.json",
     params:
-        config=lambda w: json.dumps(of(w), sort_keys=True),
+        config=lambda w: json.dumps(study.recorded(of(w)), sort_keys=True),
         software=SOFTWARE,
     log:
         "{root}logs/study_record.log",

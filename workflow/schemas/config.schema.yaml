@@ -31,7 +31,12 @@ properties:
     items: {type: string}
     default: null
   threads: {type: integer, minimum: 1, default: 2, description: "rollout threads of each heavy job (Snakemake threads); results do not depend on it"}
-  shard: {type: integer, minimum: 1, default: 10, description: "failure sets per adapted, taskbased and evaluate job, run in lockstep (1: a job per set); results do not depend on it"}
+  scenarios:
+    type: object
+    default: {}
+    description: "named variants of the study, each a config overlay (docs/scenarios.md): target `scenarios` runs each under results/scenarios/{name}/, sharing every stage output whose inputs are equal"
+    additionalProperties: {}
+  shard: {type: integer, minimum: 1, default: 10, description: "failure sets per cluster job of the adapted, taskbased and evaluate stages (Snakemake job groups; a local run has a job per set); results do not depend on it"}
   module:
     description: "the modules: one-hinge cubes of two halves"
     type: object

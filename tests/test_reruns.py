@@ -1,0 +1,139 @@
+"""A study reruns only what a change touches (issues 23 and 27), on the finished smoke study:
+dry runs after a change of the scene, of code, of the shard size, of the folder; rule-name
+options; protected results; nested --config; scenarios that share what they do not change."""
+
+import shutil
+import stat
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+
+from conftest import ROOT, snakemake
+from test_workflow import planned
+
+LEARNING = {"model", "predefined", "adapted", "taskbased", "realitygap"}
+WIDE = "scene:\n  obstacles:\n    - {x: 10.0, y: 0.0, length: 1.0, width: 4.0, height: 2.0}\n"
+
+
+def checkout_copy(tmp_path):
+    """The workflow and package of this checkout, copied, to edit code without touching it."""
+    copy = tmp_path / "checkout"
+    copy.mkdir()
+    for part in ("Snakefile", "workflow", "src", "config", "profiles"):
+        (shutil.copytree if (ROOT / part).is_dir() else shutil.copy2)(ROOT / part, copy / part)
+    return copy
+
+
+def dry_run(snakefile_root, workdir, *args, overlays=()):
+    cmd = [sys.executable, "-m", "snakemake", "-n", "--snakefile", str(snakefile_root / "Snakefile"), "--directory",
+           str(workdir), "--configfile", str(ROOT / "config/smoke.yaml"), *map(str, overlays), "--cores", "2", *args]
+    return subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+
+
+def test_a_wider_wall_reruns_the_evaluation_and_no_learning(smoke_study, tmp_path):
+    overlay = tmp_path / "wide.yaml"
+    overlay.write_text(WIDE)
+    jobs = planned(snakemake(smoke_study, "-n", overlays=[overlay]))
+    assert jobs.get("evaluate", 0) > 0 and jobs.get("scene") == 2 and not LEARNING & set(jobs)
+
+
+@pytest.mark.parametrize("module", ["cli", "figures"])
+def test_an_unused_function_in_the_cli_or_the_figures_reruns_no_learning_or_evaluation(smoke_study, tmp_path, module):
+    copy = checkout_copy(tmp_path)
+    with open(copy / f"src/modexp/{module}.py", "a") as source:
+        source.write("\n\ndef unused(x):\n    return x + 1\n")
+    jobs = planned(dry_run(copy, smoke_study))
+    assert not (LEARNING | {"evaluate", "execute"}) & set(jobs), jobs
+
+
+def test_a_change_to_the_planner_code_reruns_the_evaluation_and_no_learning(smoke_study, tmp_path):
+    copy = checkout_copy(tmp_path)
+    source = copy / "src/modexp/rrt_mp.py"
+    text = source.read_text()
+    assert "def k_extended(" in text
+    source.write_text(text.replace("def k_extended(rrt: dict) -> int:\n", "def k_extended(rrt: dict) -> int:\n"
+                                   "    rrt = dict(rrt)\n", 1))
+    assert source.read_text() != text
+    jobs = planned(dry_run(copy, smoke_study))
+    assert jobs.get("evaluate", 0) > 0 and not LEARNING & set(jobs), jobs
+
+
+def test_a_study_copied_to_another_folder_reruns_nothing(smoke_study, tmp_path):
+    copy = tmp_path / "moved"
+    shutil.copytree(smoke_study, copy, symlinks=True)
+    run = snakemake(copy, "-n")
+    assert run.returncode == 0 and "Nothing to be done" in run.stdout + run.stderr, (run.stdout + run.stderr)[-2000:]
+
+
+def test_the_shard_size_is_an_execution_choice(smoke_study):
+    run = snakemake(smoke_study, "-n", "--config", "shard=1")
+    assert run.returncode == 0 and "Nothing to be done" in run.stdout + run.stderr
+
+
+@pytest.mark.parametrize("threads", [1])
+def test_rule_names_reach_every_job_of_a_stage(smoke_study, threads):
+    """-R and --set-threads name a stage; Snakemake prints a job's threads only when above 1 (the study's are 2)."""
+    run = snakemake(smoke_study, "-n", "-R", "adapted", "--set-threads", f"adapted={threads}")
+    jobs = planned(run)
+    assert jobs["adapted"] == 6  # every set's job, the figures' example sets included
+    block = run.stdout.split("output: results/primitives/lizard/adapted/none.json")[1].split("\n\n")[0]
+    assert ("threads:" not in block) if threads == 1 else (f"threads: {threads}" in block), block
+
+
+def test_learned_primitives_and_trials_are_write_protected(smoke_study):
+    for folder in ("primitives/lizard/adapted", "primitives/quadropod", "trials/lizard/m"):
+        files = [p for p in (smoke_study / "results" / folder).glob("*.*") if p.is_file()]
+        assert files and all(not p.stat().st_mode & (stat.S_IWUSR | stat.S_IWGRP | stat.S_IWOTH) for p in files)
+
+
+def test_a_nested_config_value_reads_as_in_an_overlay_file(smoke_study):
+    jobs = planned(snakemake(smoke_study, "-n", "--config", 'rrt={"k_max": 9}'))
+    assert jobs.get("evaluate", 0) > 0 and not LEARNING & set(jobs)
+
+
+@pytest.mark.parametrize("overlay,message", [
+    ("scenarios: {bad name: {}}", "scenarios.bad name: a scenario's name"),
+    ("scenarios: {wide: {rrt: {k_maxx: 3}}}", "scenarios.wide: rrt: Additional properties"),
+    ("scenarios: {wide: {scenarios: {}}}", "scenarios.wide.scenarios"),
+    ("scenarios: {wide: 3}", "scenarios.wide: an overlay is a mapping"),
+])
+def test_a_bad_scenario_is_named_with_its_key(tmp_path, overlay, message):
+    path = tmp_path / "bad.yaml"
+    path.write_text(overlay + "\n")
+    run = snakemake(tmp_path, "-n", overlays=[path])
+    assert run.returncode != 0 and message in run.stdout + run.stderr, (run.stdout + run.stderr)[-2000:]
+
+
+def two_scenarios(tmp_path):
+    overlay = tmp_path / "two.yaml"
+    overlay.write_text("scenarios:\n  narrow: {}\n  wide:\n" + "".join(f"    {line}\n" for line in WIDE.splitlines()))
+    return overlay
+
+
+def test_scenarios_learn_once_and_evaluate_each_scene(tmp_path):
+    fresh = planned(snakemake(tmp_path / "fresh", "-n"))
+    both = planned(snakemake(tmp_path / "fresh", "-n", "scenarios", overlays=[two_scenarios(tmp_path)]))
+    for stage in ("predefined", "adapted", "taskbased"):
+        assert both[stage] <= fresh[stage]
+    assert both["evaluate"] >= 2 * (fresh["evaluate"] - 3)  # the Fig. 8 example's 3 evaluations, each scenario's own
+    assert both["tables"] == 2 and both["compare"] == 1
+
+
+def test_scenarios_run_side_by_side_and_share_what_they_do_not_change(smoke_study, tmp_path):
+    workdir = tmp_path / "study"
+    shutil.copytree(smoke_study, workdir, symlinks=True)
+    overlay = two_scenarios(tmp_path)
+    jobs = planned(snakemake(workdir, "-n", "scenarios", overlays=[overlay]))
+    assert not LEARNING & set(jobs) and jobs["evaluate"] >= 12  # the wide scene's own runs only
+    run = snakemake(workdir, "scenarios", overlays=[overlay])
+    assert run.returncode == 0, run.stderr[-3000:]
+    results = workdir / "results"
+    narrow, wide = results / "scenarios/narrow/tables", results / "scenarios/wide/tables"
+    assert (narrow / "sratio.csv").read_bytes() == (results / "tables/sratio.csv").read_bytes()
+    assert (wide / "sratio.csv").is_file() and not (results / "scenarios/narrow/trials").exists()
+    summary = pd.read_csv(results / "scenarios/summary.csv")
+    assert list(summary.columns[:4]) == ["scenario", "robot", "level", "strategy"]
+    assert set(summary.scenario) == {"narrow", "wide"} and (results / "scenarios/comparison.png").stat().st_size
+    assert (results / "scenarios/wide/figures/fig10.png").stat().st_size
