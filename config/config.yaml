@@ -9,6 +9,7 @@ gallery: [lizard, quadropod, dog, sbot]   # robots modelled and drawn (Figs 5, 7
 robot_dir: null                 # your own folder of {robot}.yaml files, beside the built-in config/robots (yours win, docs/robots.md); relative to the working directory
 threads: 2                      # rollout threads per heavy job (Snakemake threads)
 shard: 10                       # failure sets per cluster job (Snakemake job groups; a local run has a job per set); results do not depend on it (docs/scaling.md)
+strategies: [r, a, m]           # paper: the three recovery strategies; a subset evaluates (and learns) only those
 scenarios: {}                   # named variants of this study, each an overlay (docs/scenarios.md); `snakemake scenarios` runs them
 
 module:
@@ -79,6 +80,7 @@ scene:
 # With x from -4, a sixth of q_rand fell behind the start and grew the tree away from the goal.
 rrt:
   k_max: 150                    # paper
+  seed: null                    # the runs' seed; null: the study seed (another draws fresh runs from the same primitives: calibration)
   k_extended: null              # a run that misses the goal by k_max goes on up to here (null: 2 x k_max), for the s-ratio at every budget (budget.csv); k_max's results stay as they are
   d_goal: 1.0                   # paper: 1 module size
   runs: 20                      # paper

@@ -53,11 +53,13 @@ def evaluate(learner: Learner, robot: str, strategy: str, sets) -> list[tuple]:
     grown in lockstep; per set, the trial rows, the plans and run 0's tree."""
     settings = learner.settings
     runs = range(settings["rrt"]["runs"])
+    # rrt.seed draws other runs from the same primitives (fresh seeds for a calibration); null: the study seed
+    seed = settings["seed"] if settings["rrt"].get("seed") is None else settings["rrt"]["seed"]
     jobs, seeds = [], []
     for failure, primitives_json in sets:
         primitives = parameters(primitives_json, learner.m)
         for run in runs:
-            seeds.append(seed_for(settings["seed"], robot, failure.name, strategy, run))
+            seeds.append(seed_for(seed, robot, failure.name, strategy, run))
             jobs.append(grow(learner, primitives, failure, np.random.default_rng(seeds[-1])))
     t0 = time.perf_counter()
     results = iter(zip(lockstep.run(learner, jobs), seeds))

@@ -134,10 +134,21 @@ FIG11 = fig11_rows(study.PLAIN)
 EXAMPLES = examples(study.PLAIN)
 
 
-def per_set(root, stage, strategies=("r", "a", "m"), suffix=""):
-    """Where `root`'s study finds a stage's output of every robot, failure set and strategy."""
+def strategies(root):
+    return STUDIES.configs[root]["strategies"]
+
+
+def all_strategies(root):
+    """Figs 8 and 11 and the learning curves compare r, a and m: drawn only when all three run."""
+    return set(strategies(root)) == {"r", "a", "m"}
+
+
+def per_set(root, stage, chosen=None, suffix=""):
+    """Where `root`'s study finds a stage's output of every robot, failure set and strategy (the
+    study's strategies, or those `chosen` of them)."""
+    chosen = [s for s in strategies(root) if chosen is None or s in chosen]
     files = [STUDIES.path(root, stage, robot, broken, strategy)
-             for robot, sets in sets_of(root).items() for broken in sets for strategy in strategies]
+             for robot, sets in sets_of(root).items() for broken in sets for strategy in chosen]
     return list(dict.fromkeys(f[: -len(".csv")] + suffix if suffix else f for f in files))
 
 

@@ -31,6 +31,13 @@ properties:
     items: {type: string}
     default: null
   threads: {type: integer, minimum: 1, default: 2, description: "rollout threads of each heavy job (Snakemake threads); results do not depend on it"}
+  strategies:
+    type: array
+    items: {enum: [r, a, m]}
+    minItems: 1
+    uniqueItems: true
+    default: [r, a, m]
+    description: "the recovery strategies evaluated (r: healthy predefined primitives, a: adapted, m: task-based); Figs 8 and 11 and the learning curves need all three"
   scenarios:
     type: object
     default: {}
@@ -182,6 +189,7 @@ properties:
     additionalProperties: false
     properties:
       k_max: {type: integer, minimum: 1, default: 150, description: "iterations per run, K_max (paper: 150)"}
+      seed: {type: [integer, "null"], minimum: 0, default: null, description: "seed of the runs' randomness (null: the study seed); another seed draws fresh runs from the same learned primitives, rerunning only the evaluation"}
       k_extended: {type: [integer, "null"], minimum: 1, default: null, description: "RRT-MP runs go on past k_max up to this many iterations (null: 2 x k_max), for the s-ratio at every budget"}
       d_goal: {type: number, exclusiveMinimum: 0, default: 1.0, description: "goal radius (module sizes; paper: 1)"}
       runs: {type: integer, minimum: 1, default: 20, description: "runs per failure set and strategy (paper: 20)"}
