@@ -156,7 +156,7 @@ def test_own_robots_add_to_the_built_in_ones_and_the_gallery_follows(tmp_path):
                            cwd=ROOT)
     assert check.returncode == 0, check.stderr
     overlay.write_text("robot_dir: myrobots\nrobots: [snake6]\n")
-    run = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2", "--configfile", str(overlay),
+    run = subprocess.run([sys.executable, "-m", "snakemake", "-n", "-p", "--cores", "2", "--configfile", str(overlay),
                           "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path)],
                          capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 0, run.stderr[-2000:]

@@ -51,7 +51,7 @@ def of(wildcards):
 # changed file reruns what reads it) and its path as a param of the output (Snakemake does not
 # compare those), so a study or checkout copied or moved elsewhere reruns nothing.
 def robot_files(robots):
-    """Params of a rule that reads the robot files of `robots(wildcards)`: their digests and paths."""
+    """Params for reading the robot files of `robots(wildcards)`, their digests and paths."""
     def paths(wildcards):
         return [robot_path(STUDIES.configs[wildcards.get("root", study.PLAIN)], robot) for robot in robots(wildcards)]
     return {"robots": lambda wildcards: [study.digest(path) for path in paths(wildcards)],
@@ -176,3 +176,12 @@ def convergence_inputs(wildcards):
         for broken in failing:
             files += [STUDIES.path(root, "adapted", robot, broken), STUDIES.path(root, "taskbased", robot, broken)]
     return files
+
+
+def study_figures(root):
+    """A study's figures (Figs 7-11, the budget's and the learning curves; Fig. 12 is the plain study's)."""
+    compared = all_strategies(root)
+    return ([f"{root}figures/{name}.png" for name in ("fig07", "fig09", "fig10", "fig10_budget")]
+            + ([f"{root}figures/convergence.png"] if compared else [])
+            + [f"{root}figures/fig08_{robot}_{broken}.png" for robot, broken in examples(root) if compared]
+            + ([f"{root}figures/fig11.png"] if fig11_rows(root) and compared else []))

@@ -144,15 +144,6 @@ rule convergence:
         "modexp figure convergence --primitives {input} --out {output.png} > {log} 2>&1"
 
 
-def study_figures(root):
-    """A study's figures (Figs 7-11, the budget's and the learning curves; Fig. 12 is the plain study's)."""
-    compared = all_strategies(root)
-    return ([f"{root}figures/{name}.png" for name in ("fig07", "fig09", "fig10", "fig10_budget")]
-            + ([f"{root}figures/convergence.png"] if compared else [])
-            + [f"{root}figures/fig08_{robot}_{broken}.png" for robot, broken in examples(root) if compared]
-            + ([f"{root}figures/fig11.png"] if fig11_rows(root) and compared else []))
-
-
 rule figures:
     input:
         study_figures(study.PLAIN),

@@ -1,0 +1,8 @@
+# The evidence study with both expansion rules of RRT-MP (issue 25): skip, the default (a node
+# whose primitives have all been tried is not picked again), and keep (the planner before it).
+# One learning, two evaluations. Run:
+#   snakemake scenarios --cores 2 --configfile config/evidence.yaml config/scenarios/planner.yaml
+# Outputs: results/scenarios/{skip,keep}/ and the comparison (docs/scenarios/planner/).
+scenarios:
+  skip: {rrt: {exhausted: skip}}
+  keep: {rrt: {exhausted: keep}}
