@@ -118,7 +118,7 @@ def test_scenarios_learn_once_and_evaluate_each_scene(tmp_path):
     for stage in ("predefined", "adapted", "taskbased"):
         assert both[stage] <= fresh[stage]
     assert both["evaluate"] >= 2 * (fresh["evaluate"] - 3)  # the Fig. 8 example's 3 evaluations, each scenario's own
-    assert both["tables"] == 2 and both["compare"] == 1
+    assert both["sratio"] == 2 and both["compare"] == 1
 
 
 def test_scenarios_run_side_by_side_and_share_what_they_do_not_change(smoke_study, tmp_path):
@@ -137,3 +137,14 @@ def test_scenarios_run_side_by_side_and_share_what_they_do_not_change(smoke_stud
     assert list(summary.columns[:4]) == ["scenario", "robot", "level", "strategy"]
     assert set(summary.scenario) == {"narrow", "wide"} and (results / "scenarios/comparison.png").stat().st_size
     assert (results / "scenarios/wide/figures/fig10.png").stat().st_size
+
+
+def test_the_report_describes_the_study_that_ran_not_the_config_given_at_report_time(smoke_study, tmp_path):
+    """The smoke study ran PSO with 4 particles; a report asked for without its overlay says 4, not the paper's 20."""
+    report = tmp_path / "report.html"
+    run = subprocess.run([sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory",
+                          str(smoke_study), "--cores", "1", "--report", str(report)], capture_output=True, text=True,
+                         cwd=ROOT)
+    assert run.returncode == 0, (run.stdout + run.stderr)[-3000:]
+    html = report.read_text(errors="ignore")
+    assert "PSO (4 particles" in html and "PSO (20 particles" not in html

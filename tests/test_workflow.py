@@ -54,7 +54,7 @@ def test_changing_the_planner_reruns_only_the_evaluation_and_what_follows(smoke_
     assert run.returncode == 0
     jobs = {line.split()[0] for line in out.split("Job stats:")[1].split("Reasons")[0].splitlines()[3:]
             if line.strip()}
-    assert "evaluate" in jobs and "tables" in jobs
+    assert "evaluate" in jobs and "sratio" in jobs
     assert not jobs & {"model", "predefined", "adapted", "taskbased"}
 
 
@@ -75,7 +75,7 @@ def test_a_new_fig08_example_runs_only_its_own_set(smoke_study, tmp_path):
     run = snakemake(smoke_study, "-n", overlays=[overlay])
     jobs = planned(run)
     assert jobs.get("evaluate") == 3 and "evaluate" in run.stdout and "broken=7" in run.stdout
-    assert "tables" not in jobs  # the example stays out of the study's tables
+    assert "sratio" not in jobs  # the example stays out of the study's tables
 
 
 def test_changing_the_taskbased_learner_reruns_only_strategy_m(smoke_study, tmp_path):

@@ -1,9 +1,11 @@
 # Stage 4: s-ratio tables, the paper's figures, and what the report shows; per study (its root:
 # results/ or a scenario's), from the trials wherever that study finds them.
 FIGURE_CODE = code_hash("cli:cmd_figure", package=PACKAGE)
+TABLES = ("sratio", "summary", "fig10", "speed", "trials", "budget")
 
 
-rule tables:
+rule sratio:
+    """The s-ratio tables of a study (its root), from its trials wherever it finds them."""
     input:
         trials=lambda w: per_set(w.root, "evaluate"),
         details=lambda w: per_set(w.root, "evaluate", suffix=".json"),
@@ -142,6 +144,11 @@ rule convergence:
         "{root}logs/convergence.log",
     shell:
         "modexp figure convergence --primitives {input} --out {output.png} > {log} 2>&1"
+
+
+rule tables:
+    input:
+        [f"results/tables/{name}.csv" for name in TABLES],
 
 
 rule figures:
