@@ -5,11 +5,15 @@
 # Run: snakemake scenarios --cores 2 --configfile config/evidence.yaml config/scenarios/baselines.yaml
 # (the evidence study's levels 0-1 learning serves it; docs/scenarios/baselines, docs/REPRODUCTION.md)
 scenarios:
-  r-keep-13: {strategies: [r], failures: {levels: [0], sample: null}, rrt: {runs: 200, seed: 13, exhausted: keep}}
-  r-skip-13: {strategies: [r], failures: {levels: [0], sample: null}, rrt: {runs: 200, seed: 13, exhausted: skip}}
-  r-keep-14: {strategies: [r], failures: {levels: [0], sample: null}, rrt: {runs: 200, seed: 14, exhausted: keep}}
-  r-skip-14: {strategies: [r], failures: {levels: [0], sample: null}, rrt: {runs: 200, seed: 14, exhausted: skip}}
-  a-keep-11: {robots: [lizard], strategies: [a], failures: {levels: [1], sample: null}, rrt: {seed: 11, exhausted: keep}}
-  a-skip-11: {robots: [lizard], strategies: [a], failures: {levels: [1], sample: null}, rrt: {seed: 11, exhausted: skip}}
-  a-keep-12: {robots: [lizard], strategies: [a], failures: {levels: [1], sample: null}, rrt: {seed: 12, exhausted: keep}}
-  a-skip-12: {robots: [lizard], strategies: [a], failures: {levels: [1], sample: null}, rrt: {seed: 12, exhausted: skip}}
+  lizard-r-keep-13: {robots: [lizard], strategies: [r], failures: {levels: [0], sample: null}, rrt: {runs: 200, seed: 13, exhausted: keep}}
+  lizard-r-skip-13: {robots: [lizard], strategies: [r], failures: {levels: [0], sample: null}, rrt: {runs: 200, seed: 13, exhausted: skip}}
+  lizard-r-keep-14: {robots: [lizard], strategies: [r], failures: {levels: [0], sample: null}, rrt: {runs: 200, seed: 14, exhausted: keep}}
+  lizard-r-skip-14: {robots: [lizard], strategies: [r], failures: {levels: [0], sample: null}, rrt: {runs: 200, seed: 14, exhausted: skip}}
+  quadropod-r-keep-13: {robots: [quadropod], strategies: [r], failures: {levels: [0], sample: null}, rrt: {runs: 200, seed: 13, exhausted: keep}}
+  quadropod-r-skip-13: {robots: [quadropod], strategies: [r], failures: {levels: [0], sample: null}, rrt: {runs: 200, seed: 13, exhausted: skip}}
+  quadropod-r-keep-14: {robots: [quadropod], strategies: [r], failures: {levels: [0], sample: null}, rrt: {runs: 200, seed: 14, exhausted: keep}}
+  quadropod-r-skip-14: {robots: [quadropod], strategies: [r], failures: {levels: [0], sample: null}, rrt: {runs: 200, seed: 14, exhausted: skip}}
+  lizard-a-keep-11: {robots: [lizard], strategies: [a], failures: {levels: [1], sample: null}, rrt: {seed: 11, exhausted: keep}}
+  lizard-a-skip-11: {robots: [lizard], strategies: [a], failures: {levels: [1], sample: null}, rrt: {seed: 11, exhausted: skip}}
+  lizard-a-keep-12: {robots: [lizard], strategies: [a], failures: {levels: [1], sample: null}, rrt: {seed: 12, exhausted: keep}}
+  lizard-a-skip-12: {robots: [lizard], strategies: [a], failures: {levels: [1], sample: null}, rrt: {seed: 12, exhausted: skip}}
