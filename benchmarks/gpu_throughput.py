@@ -103,7 +103,7 @@ def counted(config: dict, run: dict, results: Path) -> tuple[dict, list[str]]:
         notes.append(f"{robot}: {sets} failure sets, {learning:,.0f} learning + {evaluation:,.0f} evaluation simulations")
     reality = config["reality"]
     rollouts = (reality["nominal_iterations"] * config["pso"]["particles"] + 1
-                + reality["seeds"] * (1 + 2 * reality["iterations"] * config["pso"]["particles"]))
+                + reality["seeds"] * (2 + 3 * reality["trials"]))  # three runs of `trials` trials per physical robot
     totals.setdefault(reality["robot"], [0, 0])[1] = rollouts
     notes.append(f"Fig. 12 stage ({reality['robot']}): {rollouts:,} rollouts of {reality['tau']} s")
     return totals, notes
