@@ -13,7 +13,9 @@ __definitions__:
   - import os
 
 executor: slurm
-jobs: 200                       # SLURM jobs queued at once (the full study has 318 with shards of 10, 3,018 with shard: 1)
+jobs: 200                       # SLURM jobs queued at once (the full study has 3,018 per-set jobs, bundled by `shard` into job groups)
+cores: 2                        # the most CPUs a SLURM job asks for: the config's threads (2); a job group of `shard` sets then runs them
+                                #   one after another on those CPUs, asking for the sum of their runtimes. Bigger nodes: --cores 8 --config threads=8
 latency-wait: 60                # shared file systems can be slow to show outputs
 rerun-incomplete: true
 retries: 1                      # a preempted or failed job is tried once more
@@ -27,7 +29,7 @@ show-failed-logs: true
 slurm-status-command: squeue
 
 default-resources:
-  runtime: 60                   # minutes; a shard of 10 failure sets (config `shard`) takes 1.5-5 on 2 CPUs
+  runtime: 60                   # minutes, for a rule that declares none (the heavy rules declare their own: modexp.study.runtime)
   mem_mb: 1000
   # MODEXP_SLURM_PARTITION unset: the plugin takes the partition sinfo marks as the default (*).
   # repr: Snakemake reads a resource value as Python, and a partition may be called `all`.
@@ -45,6 +47,7 @@ default-resources:
 # Only the heavy rules become SLURM jobs (every other rule is a localrule, see the Snakefile).
 # Each asks for --cpus-per-task = its threads, the workflow's config key `threads` (2 by default,
 # config/config.yaml), so that a 2-CPU node runs it. On bigger nodes raise it for all four rules
-# with `--config threads=8`, never above the CPUs of a node of the partition: such a job pends for ever (squeue: Reason=PartitionConfig).
-# Memory: the smoke study's jobs peak at 150 MB (results/benchmarks, max_rss). These defaults are
-# every job's: a shard's job is named after its stage, robot and shard (adapted_lizard_3).
+# with `--config threads=8 --cores 8`, never above the CPUs of a node of the partition: such a job pends for
+# ever (squeue: Reason=PartitionConfig). Memory: the jobs peak at 150-340 MB (results/benchmarks, max_rss).
+# default-resources serve a rule that declares none; the heavy rules declare their own runtime and
+# memory (modexp.study), which grow with each retry (docs/scaling.md: --set-resources adapted:runtime=120).
