@@ -8,7 +8,6 @@ robots: [lizard, quadropod]     # paper: the failure-recovery study's robots (Fi
 gallery: [lizard, quadropod, dog, sbot]   # robots modelled and drawn (Figs 5, 7, 11); an overlay that sets robots and no gallery draws only its robots
 robot_dir: null                 # your own folder of {robot}.yaml files, beside the built-in config/robots (yours win, docs/robots.md); relative to the working directory
 threads: 2                      # rollout threads per heavy job (Snakemake threads)
-shard: 10                       # failure sets per cluster job (Snakemake job groups; a local run has a job per set); results do not depend on it (docs/scaling.md)
 strategies: [r, a, m]           # paper: the three recovery strategies; a subset evaluates (and learns) only those
 scenarios: {}                   # named variants of this study, each an overlay (docs/scenarios.md); `snakemake scenarios` runs them
 

@@ -4,4 +4,3 @@
 physics:
   backend: warp                 # MuJoCo Warp: a batch of rollouts is a batch of worlds, float32; agrees within docs/scaling.md's tolerance
 threads: 1                      # a job's host work (PSO, RRT-MP) is one core; Snakemake then runs a job per core, all feeding the GPU
-shard: 50                       # failure sets per cluster job (Snakemake job groups): fewer, longer jobs on a GPU node (docs/scaling.md)

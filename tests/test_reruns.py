@@ -68,8 +68,12 @@ def test_a_study_copied_to_another_folder_reruns_nothing(smoke_study, tmp_path):
 
 
 def test_the_shard_size_is_an_execution_choice(smoke_study):
+    """Sets per cluster job are job groups (profiles/slurm); any size plans nothing on a finished study."""
+    for size in ("1", "10"):
+        run = snakemake(smoke_study, "-n", "--group-components", f"adapted={size}", f"evaluate={size}")
+        assert run.returncode == 0 and "Nothing to be done" in run.stdout + run.stderr
     run = snakemake(smoke_study, "-n", "--config", "shard=1")
-    assert run.returncode == 0 and "Nothing to be done" in run.stdout + run.stderr
+    assert run.returncode != 0 and "shard: failure sets per cluster job are Snakemake job groups" in run.stdout + run.stderr
 
 
 @pytest.mark.parametrize("threads", [1])

@@ -13,9 +13,13 @@ __definitions__:
   - import os
 
 executor: slurm
-jobs: 200                       # SLURM jobs queued at once (the full study has 3,018 per-set jobs, bundled by `shard` into job groups)
-cores: 2                        # the most CPUs a SLURM job asks for: the config's threads (2); a job group of `shard` sets then runs them
+jobs: 200                       # SLURM jobs queued at once (the full study has 3,018 per-set jobs, bundled into job groups of 10 sets: 318 SLURM jobs)
+cores: 2                        # the most CPUs a SLURM job asks for: the config's threads (2); a job group (below) then runs its sets
                                 #   one after another on those CPUs, asking for the sum of their runtimes. Bigger nodes: --cores 8 --config threads=8
+# Failure sets per SLURM job: the per-set jobs of each stage bundled into Snakemake job groups of 10
+# (the rules' `group`); `--group-components evaluate=50` on the command line overrides one. Results
+# never depend on it, and changing it recomputes no finished set.
+group-components: ["adapted=10", "taskbased=10", "evaluate=10"]
 latency-wait: 60                # shared file systems can be slow to show outputs
 rerun-incomplete: true
 retries: 1                      # a preempted or failed job is tried once more

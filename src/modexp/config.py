@@ -86,10 +86,20 @@ def _schema(path: str) -> dict:
     return yaml.safe_load(Path(path).read_text())
 
 
+# Keys a study no longer reads, with where their job went.
+REMOVED = {"shard": "failure sets per cluster job are Snakemake job groups now: the SLURM profile bundles 10"
+                    " (--group-components adapted=N taskbased=N evaluate=N); a local run has a job per set"
+                    " (docs/scaling.md)"}
+
+
 def schema_problem(config: dict, schema_path) -> str | None:
     """The config's first schema violation in one line, naming the key and what is expected
     (Snakemake's own message prints the whole schema), or None."""
     from .schemas import violation
+
+    for key, why in REMOVED.items():
+        if key in config:
+            return f"{key}: {why}"
 
     found = violation(config, _schema(str(schema_path)))
     if found is None:

@@ -178,7 +178,7 @@ class Studies:
         return PATHS[stage].format(root=holder, robot=robot, broken=broken, strategy=strategy)
 
 
-EXECUTION = ("threads", "shard")  # how a study runs, not what it computes
+EXECUTION = ("threads",)  # how a study runs, not what it computes
 
 
 def recorded(config: dict) -> dict:

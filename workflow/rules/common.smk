@@ -94,13 +94,6 @@ def memory(wildcards, attempt):
     return study.memory(attempt)
 
 
-# config `shard`: failure sets per cluster job, through Snakemake's job groups (one group per
-# per-set stage; --group-components on the command line wins); a local run ignores groups, and
-# the results never depend on it (one job, one failure set, one output).
-if workflow.group_settings is not None and not workflow.local_exec:
-    workflow.group_settings.group_components = {
-        **{group: config["shard"] for group in ("adapted", "taskbased", "evaluate")},
-        **workflow.group_settings.group_components}
 GPU = {"gpu": 1} if config["physics"]["backend"] == "warp" else {}
 _ROBOTS = {study.PLAIN: ROBOTS}
 

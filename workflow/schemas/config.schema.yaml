@@ -43,7 +43,6 @@ properties:
     default: {}
     description: "named variants of the study, each a config overlay (docs/scenarios.md): target `scenarios` runs each under results/scenarios/{name}/, sharing every stage output whose inputs are equal"
     additionalProperties: {}
-  shard: {type: integer, minimum: 1, default: 10, description: "failure sets per cluster job of the adapted, taskbased and evaluate stages (Snakemake job groups; a local run has a job per set); results do not depend on it"}
   module:
     description: "the modules: one-hinge cubes of two halves"
     type: object
