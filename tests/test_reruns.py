@@ -152,3 +152,15 @@ def test_the_report_describes_the_study_that_ran_not_the_config_given_at_report_
     assert run.returncode == 0, (run.stdout + run.stderr)[-3000:]
     html = report.read_text(errors="ignore")
     assert "PSO (4 particles" in html and "PSO (20 particles" not in html
+
+
+def test_a_run_with_another_config_does_not_overwrite_learned_primitives(smoke_study, tmp_path):
+    """A stray run with other PSO settings in a finished study stops at the protected files."""
+    workdir = tmp_path / "study"
+    shutil.copytree(smoke_study, workdir, symlinks=True)
+    before = (workdir / "results/primitives/lizard/predefined.json").read_bytes()
+    overlay = tmp_path / "other.yaml"
+    overlay.write_text("pso: {particles: 5}\n")
+    run = snakemake(workdir, "learn", overlays=[overlay])
+    assert run.returncode != 0 and "protected" in (run.stdout + run.stderr).lower()
+    assert (workdir / "results/primitives/lizard/predefined.json").read_bytes() == before
