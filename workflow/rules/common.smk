@@ -1,4 +1,5 @@
 # Config validation, the studies (the plain one and its scenarios) and the helpers the rules share.
+import functools
 import json
 import sys
 
@@ -87,7 +88,7 @@ def settings(*sections, **parts):
 # backend a job also asks for a GPU (docs/scaling.md says how to override them).
 def runtime(stage):
     return lambda wildcards, threads, attempt: study.runtime(
-        stage, of(wildcards), ROBOTS_OF(wildcards.root)[wildcards.robot].m, threads, attempt)
+        stage, of(wildcards), robots_of(wildcards.root)[wildcards.robot].m, threads, attempt)
 
 
 def memory(wildcards, attempt):
@@ -95,22 +96,21 @@ def memory(wildcards, attempt):
 
 
 GPU = {"gpu": 1} if config["physics"]["backend"] == "warp" else {}
-_ROBOTS = {study.PLAIN: ROBOTS}
 
 
-def ROBOTS_OF(root):
-    if root not in _ROBOTS:
-        _ROBOTS[root] = check(STUDIES.configs[root])
-    return _ROBOTS[root]
+@functools.cache
+def robots_of(root):
+    """A study's parsed robots (checked once; the plain study's when the config was)."""
+    return ROBOTS if root == study.PLAIN else check(STUDIES.configs[root])
 
 
+@functools.cache
 def sets_of(root):
     """Each study robot's failure sets (the figures' example sets are built on demand and stay out of the tables)."""
     config_ = STUDIES.configs[root]
-    return {robot: study_sets(config_, robot, ROBOTS_OF(root)[robot].m) for robot in config_["robots"]}
+    return {robot: study_sets(config_, robot, robots_of(root)[robot].m) for robot in config_["robots"]}
 
 
-SETS = sets_of(study.PLAIN)
 # Fig. 8 examples and Fig. 11 rows follow the failure study (modexp.config.study_robots).
 def fig11_rows(root):
     config_ = STUDIES.configs[root]
