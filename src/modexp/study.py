@@ -19,7 +19,8 @@ from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
 
-from .config import ConfigError, KIND, check, follow_robots, merge, resolve_robot_dirs, robot_path, schema_problem
+from .config import (ConfigError, KIND, check, follow_robots, merge, resolve_robot_dirs, robot_path, schema_problem,
+                     study_robots)
 
 PLAIN = "results/"
 SCENARIO_ROOT = "results/scenarios/"
@@ -192,12 +193,8 @@ def digest(path) -> str:
 
 
 def _has(config: dict, robot: str) -> bool:
-    """Whether a study models the robot (its robot files can differ: robot_dir)."""
-    try:
-        robot_path(config, robot)
-    except Exception:
-        return False
-    return True
+    """Whether a study models the robot: only such a study holds its outputs, in its own folder."""
+    return robot in study_robots(config)
 
 
 def runtime(stage: str, config: dict, modules: int, threads: int, attempt: int) -> int:
