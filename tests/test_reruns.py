@@ -154,6 +154,8 @@ def test_the_report_describes_the_study_that_ran_not_the_config_given_at_report_
     assert "PSO (4 particles" in html and "PSO (20 particles" not in html
 
 
+@pytest.mark.skipif(__import__("os").getuid() == 0, reason="Snakemake's protection is the files' write bits, which"
+                    " root passes by (os.access); the write bits themselves are tested above")
 def test_a_run_with_another_config_does_not_overwrite_learned_primitives(smoke_study, tmp_path):
     """A stray run with other PSO settings in a finished study stops at the protected files."""
     workdir = tmp_path / "study"
@@ -162,5 +164,6 @@ def test_a_run_with_another_config_does_not_overwrite_learned_primitives(smoke_s
     overlay = tmp_path / "other.yaml"
     overlay.write_text("pso: {particles: 5}\n")
     run = snakemake(workdir, "learn", overlays=[overlay])
-    assert run.returncode != 0 and "protected" in (run.stdout + run.stderr).lower()
+    out = run.stdout + run.stderr
+    assert run.returncode != 0 and "Write-protected output files" in out, out[-3000:]
     assert (workdir / "results/primitives/lizard/predefined.json").read_bytes() == before
