@@ -141,6 +141,10 @@ def test_scenarios_run_side_by_side_and_share_what_they_do_not_change(smoke_stud
     assert list(summary.columns[:4]) == ["scenario", "robot", "level", "strategy"]
     assert set(summary.scenario) == {"narrow", "wide"} and (results / "scenarios/comparison.png").stat().st_size
     assert (results / "scenarios/wide/figures/fig10.png").stat().st_size
+    report = snakemake(workdir, "scenarios", "--report", "results/scenarios/report.html", overlays=[overlay])
+    assert report.returncode == 0, report.stderr[-3000:]
+    html = (results / "scenarios/report.html").read_text(errors="ignore")
+    assert "comparison.png" in html and "Scenarios" in html
 
 
 def test_the_report_describes_the_study_that_ran_not_the_config_given_at_report_time(smoke_study, tmp_path):
