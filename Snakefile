@@ -17,11 +17,13 @@ configfile: os.path.join(workflow.basedir, "config/config.yaml")
 
 
 # A report describes the study that ran: its config as recorded beside its results
-# (results/study.json), not the config given at report time.
+# (results/study.json), not the config given at report time; the scenarios given are kept (each
+# is a study of its own, recorded in its own folder).
 if "--report" in sys.argv and os.path.exists("results/study.json"):
     with open("results/study.json") as recorded:
+        given = config.get("scenarios", {})
         config.clear()
-        config.update(json.load(recorded)["config"])
+        config.update(json.load(recorded)["config"], scenarios=given)
 
 
 include: "workflow/rules/common.smk"
