@@ -136,13 +136,18 @@ def all_strategies(root):
     return set(strategies(root)) == {"r", "a", "m"}
 
 
-def per_set(root, stage, chosen=None, suffix=""):
+def per_set(root, stage, chosen=None, details=False):
     """Where `root`'s study finds a stage's output of every robot, failure set and strategy (the
     study's strategies, or those `chosen` of them)."""
     chosen = [s for s in strategies(root) if chosen is None or s in chosen]
     files = [STUDIES.path(root, stage, robot, broken, strategy)
              for robot, sets in sets_of(root).items() for broken in sets for strategy in chosen]
-    return list(dict.fromkeys(f[: -len(".csv")] + suffix if suffix else f for f in files))
+    return list(dict.fromkeys(details_of(f) if details else f for f in files))
+
+
+def details_of(trials):
+    """The plans' JSON beside a trials CSV (the evaluate stage writes both)."""
+    return os.path.splitext(trials)[0] + ".json"
 
 
 def caption(name):

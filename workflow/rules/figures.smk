@@ -8,7 +8,7 @@ rule sratio:
     """The s-ratio tables of a study (its root), from its trials wherever it finds them."""
     input:
         trials=lambda w: per_set(w.root, "evaluate"),
-        details=lambda w: per_set(w.root, "evaluate", suffix=".json"),
+        details=lambda w: per_set(w.root, "evaluate", details=True),
     params:
         settings=lambda w: study.settings(of(w), parts={"rrt": ("k_max", "k_extended")}),
         code=code_hash("cli:cmd_tables", package=PACKAGE),
@@ -34,7 +34,10 @@ rule study_record:
     output:
         "{root}study.json",
     params:
-        config=lambda w: json.dumps(study.recorded(of(w)), sort_keys=True),
+        # what reruns it: the config but where the robot files lie (their bytes are the models'
+        # params); the record itself, with the folders, is a param of the output (not compared)
+        settings=lambda w: json.dumps({k: v for k, v in study.recorded(of(w)).items() if k != "robot_dir"}, sort_keys=True),
+        config=lambda w, output: json.dumps(study.recorded(of(w)), sort_keys=True),
         software=SOFTWARE,
     log:
         "{root}logs/study_record.log",
@@ -57,8 +60,7 @@ rule fig07:
 
 rule fig08:
     input:
-        lambda w: [STUDIES.path(w.root, "evaluate", w.robot, w.broken, s)[: -len(".csv")] + ".json"
-                   for s in ("r", "a", "m")],
+        lambda w: [details_of(STUDIES.path(w.root, "evaluate", w.robot, w.broken, s)) for s in ("r", "a", "m")],
     output:
         png=report("{root}figures/fig08_{robot}_{broken}.png", caption=caption("fig08"), category="Figures"),
         pdf="{root}figures/fig08_{robot}_{broken}.pdf",
