@@ -140,17 +140,21 @@ def cmd_execute(args) -> None:
 def cmd_tables(args) -> None:
     import pandas as pd
 
-    from . import sratio
+    from . import evidence, sratio
     from .evaluation import TRIAL_COLUMNS
     from .io import atomic_path, read_json, read_table
     from .rrt_mp import k_extended
 
     trials = pd.concat([read_table(path, TRIAL_COLUMNS) for path in args.trials], ignore_index=True)
     table = sratio.sratio(trials)
-    speed = sratio.speeds([read_json(path, "trials") for path in args.details])
+    details = [read_json(path, "trials") for path in args.details]
+    speed = sratio.speeds(details)
     rrt = _settings(args.settings)["rrt"]
+    k_max, k_ext = rrt["k_max"], k_extended(rrt)
     tables = {"sratio": table, "summary": sratio.summary(table, speed, trials), "fig10": sratio.curve(table), "speed": speed,
-              "trials": trials, "budget": sratio.budget(trials, rrt["k_max"], k_extended(rrt))}
+              "trials": trials, "budget": sratio.budget(trials, k_max, k_ext), "rates": evidence.rates(table),
+              "paired": evidence.paired(table), "survival": evidence.survival(trials, k_max, k_ext),
+              "hull": evidence.hulls(details, table)}
     for name, frame in tables.items():
         with atomic_path(f"{args.out_dir}/{name}.csv") as tmp:
             frame.to_csv(tmp, index=False, float_format="%.6g")
@@ -188,6 +192,11 @@ def cmd_figure(args) -> None:
     elif args.name == "fig12":
         figures.fig12_reality(read_table(args.table, ["run", "seed", "iteration", "evaluations", "robot_minutes",
                                                       "best_cm"]), args.out)
+    elif args.name == "survival":
+        figures.survival(read_table(args.table, ["robot", "level", "strategy", "k", "percent", "low", "high"]),
+                         _settings(args.settings)["rrt"]["k_max"], args.out)
+    elif args.name == "hull":
+        figures.hull_sratio(read_table(args.table, ["robot", "level", "broken", "strategy", "hull", "sratio"]), args.out)
     elif args.name == "convergence":
         figures.convergence([read_json(path, "primitives") for path in args.primitives], args.out)
 
@@ -368,7 +377,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--figure", required=True, help="output PNG (a PDF is written beside it)")
     p.set_defaults(func=cmd_compare)
     p = sub.add_parser("figure", help="one of the paper's figures")
-    p.add_argument("name", choices=["fig07", "fig08", "fig09", "fig10", "fig10_budget", "fig11", "fig12", "convergence"])
+    p.add_argument("name", choices=["fig07", "fig08", "fig09", "fig10", "fig10_budget", "fig11", "fig12", "convergence",
+                                          "survival", "hull"])
     p.add_argument("--out", required=True, help="output PNG (a PDF is written beside it)")
     p.add_argument("--robots", nargs="*", default=[], help="robot files (fig07, fig11)")
     p.add_argument("--sets", nargs="*", default=[], help="failure set per robot (fig11)")
@@ -378,8 +388,9 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--details", nargs="*", default=[], help="fig08: the trials JSONs of r, a and m")
     p.add_argument("--robot", help="fig08: robot name")
     p.add_argument("--broken", help="fig08: failure set")
-    p.add_argument("--settings", default="{}", help="fig08: JSON with the scene and rrt sections; fig10_budget: rrt")
-    p.add_argument("--table", help="fig09: speed.csv; fig10: fig10.csv; fig10_budget: budget.csv; fig12: fig12.csv")
+    p.add_argument("--settings", default="{}", help="fig08: JSON with the scene and rrt sections; fig10_budget, survival: rrt")
+    p.add_argument("--table", help="fig09: speed.csv; fig10: fig10.csv; fig10_budget: budget.csv; fig12: fig12.csv;"
+                                       " survival: survival.csv; hull: hull.csv")
     p.set_defaults(func=cmd_figure)
     return top
 

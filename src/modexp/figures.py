@@ -98,9 +98,11 @@ def fig09_speed(speed, png) -> None:
     save(fig, png)
 
 
-def _level_panels(table, x: str, xlabel: str, ylabel: str, png, legend: str, mark: float | None = None) -> None:
+def _level_panels(table, x: str, xlabel: str, ylabel: str, png, legend: str, mark: float | None = None,
+                  band: tuple | None = None) -> None:
     """One panel per robot (rows) and level (columns), one line of `percent` against `x` per
-    strategy, B (the sets of that level) in each title: Fig. 10 and its budget version."""
+    strategy (and its interval, the `band` columns, shaded), B (the sets of that level) in each
+    title: Fig. 10, its budget version and the survival curves."""
     robots = sorted(table["robot"].unique())
     levels = sorted(table["level"].unique())
     fig, axes = plt.subplots(len(robots), len(levels), figsize=(2.8 * len(levels), 2.6 * len(robots)),
@@ -112,10 +114,12 @@ def _level_panels(table, x: str, xlabel: str, ylabel: str, png, legend: str, mar
                 line = sub[sub.strategy == strategy]
                 if len(line):
                     ax.plot(line[x], line.percent, "-o", ms=2.5, color=COLOURS[strategy], label=LABELS[strategy])
+                    if band:
+                        ax.fill_between(line[x], line[band[0]], line[band[1]], color=COLOURS[strategy], alpha=0.15, lw=0)
             if mark is not None:
                 ax.axvline(mark, color="k", ls="--", lw=0.8, label=f"K_max = {mark:g}")
-            sets = int(sub["sets"].max()) if len(sub) else 0
-            ax.set_title(f"{robot}, {level} broken (B = {sets})", fontsize=8)
+            count, label = ("runs", "runs") if "runs" in sub else ("sets", "B")  # B: the paper's B_i sets
+            ax.set_title(f"{robot}, {level} broken ({label} = {int(sub[count].max()) if len(sub) else 0})", fontsize=8)
             ax.set_ylim(-3, 103)
             ax.grid(alpha=0.3)
         row[0].set_ylabel(ylabel)
@@ -286,5 +290,39 @@ def comparison(table, png) -> None:
             ax.grid(axis="y", alpha=0.3)
         row[0].set_ylabel("% of sets with s-ratio 100 %")
     axes[0][0].legend(fontsize=7, loc="lower left")
+    fig.tight_layout()
+    save(fig, png)
+
+
+def survival(table, k_max: int, png) -> None:
+    """Time to the goal: the % of runs still without the goal after k iterations (Kaplan-Meier,
+    censored at k_extended), per strategy, with K_max marked: a strategy that reaches the goal
+    later but surely differs from one that misses it."""
+    _level_panels(table, "k", "RRT-MP iterations k", "% of runs without the goal", png, "upper right", mark=k_max,
+                  band=("low", "high"))
+
+
+def hull_sratio(table, png) -> None:
+    """Does m's cost predict planning? Per robot, each failed set's hull of the executed end
+    points against its s-ratio, per strategy, with Spearman's rank correlation."""
+    from .evidence import hull_correlation
+
+    table = table[table.level > 0]
+    robots = sorted(table["robot"].unique())
+    rho = hull_correlation(table).set_index(["robot", "strategy"])
+    fig, axes = plt.subplots(1, len(robots), figsize=(4.2 * len(robots), 3.6), squeeze=False)
+    for ax, robot in zip(axes[0], robots):
+        for strategy in STRATEGIES:
+            sub = table[(table.robot == robot) & (table.strategy == strategy)]
+            if len(sub):
+                r = rho.loc[(robot, strategy), "spearman"]
+                ax.plot(sub.hull, sub.sratio, "o", ms=4, alpha=0.7, color=COLOURS[strategy],
+                        label=f"{LABELS[strategy]} (Spearman {r:.2f})")
+        ax.set_title(f"{robot}, failed sets", fontsize=9)
+        ax.set_xlabel("hull of the end points [module sizes$^2$]")
+        ax.set_ylim(-3, 103)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="lower right")
+    axes[0][0].set_ylabel("s-ratio [%]")
     fig.tight_layout()
     save(fig, png)

@@ -177,9 +177,10 @@ def convergence_inputs(wildcards):
 
 
 def study_figures(root):
-    """A study's figures (Figs 7-11, the budget's and the learning curves; Fig. 12 is the plain study's)."""
+    """A study's figures (Figs 7-11, the budget's, the survival curves, hull against s-ratio and
+    the learning curves; Fig. 12 is the plain study's)."""
     compared = all_strategies(root)
-    return ([f"{root}figures/{name}.png" for name in ("fig07", "fig09", "fig10", "fig10_budget")]
+    return ([f"{root}figures/{name}.png" for name in ("fig07", "fig09", "fig10", "fig10_budget", "survival", "hull")]
             + ([f"{root}figures/convergence.png"] if compared else [])
             + [f"{root}figures/fig08_{robot}_{broken}.png" for robot, broken in examples(root) if compared]
             + ([f"{root}figures/fig11.png"] if fig11_rows(root) and compared else []))

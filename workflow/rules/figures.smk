@@ -1,7 +1,7 @@
 # Stage 4: s-ratio tables, the paper's figures, and what the report shows; per study (its root:
 # results/ or a scenario's), from the trials wherever that study finds them.
 FIGURE_CODE = code_hash("cli:cmd_figure", package=PACKAGE)
-TABLES = ("sratio", "summary", "fig10", "speed", "trials", "budget")
+TABLES = ("sratio", "summary", "fig10", "speed", "trials", "budget", "rates", "paired", "survival", "hull")
 
 
 rule sratio:
@@ -20,6 +20,10 @@ rule sratio:
         speed=report("{root}tables/speed.csv", caption=caption("speed"), category="Tables"),
         trials=report("{root}tables/trials.csv", caption=caption("trials"), category="Tables"),
         budget=report("{root}tables/budget.csv", caption=caption("budget_table"), category="Tables"),
+        rates=report("{root}tables/rates.csv", caption=caption("rates"), category="Statistics"),
+        paired=report("{root}tables/paired.csv", caption=caption("paired"), category="Statistics"),
+        survival=report("{root}tables/survival.csv", caption=caption("survival_table"), category="Statistics"),
+        hull=report("{root}tables/hull.csv", caption=caption("hull_table"), category="Statistics"),
     log:
         "{root}logs/tables.log",
     shell:
@@ -115,6 +119,35 @@ rule fig10_budget:
         "{root}logs/fig10_budget.log",
     shell:
         "modexp figure fig10_budget --table {input} --settings {params.settings:q} --out {output.png} > {log} 2>&1"
+
+
+rule survival:
+    input:
+        "{root}tables/survival.csv",
+    output:
+        png=report("{root}figures/survival.png", caption=caption("survival"), category="Statistics"),
+        pdf="{root}figures/survival.pdf",
+    params:
+        settings=lambda w: study.settings(of(w), parts={"rrt": ("k_max",)}),
+        code=FIGURE_CODE,
+    log:
+        "{root}logs/survival.log",
+    shell:
+        "modexp figure survival --table {input} --settings {params.settings:q} --out {output.png} > {log} 2>&1"
+
+
+rule hull:
+    input:
+        "{root}tables/hull.csv",
+    output:
+        png=report("{root}figures/hull.png", caption=caption("hull"), category="Statistics"),
+        pdf="{root}figures/hull.pdf",
+    params:
+        code=FIGURE_CODE,
+    log:
+        "{root}logs/hull.log",
+    shell:
+        "modexp figure hull --table {input} --out {output.png} > {log} 2>&1"
 
 
 rule fig11:

@@ -1,0 +1,85 @@
+import numpy as np
+import pandas as pd
+import pytest
+
+from modexp import evidence, failure, sratio
+
+
+def table(rows, runs=10):
+    """A hand-made s-ratio table: (robot, strategy, broken, successes out of `runs`)."""
+    return pd.DataFrame([{"robot": robot, "strategy": strategy, "broken": broken, "level": failure.level(broken),
+                          "runs": runs, "successes": successes, "sratio": 100.0 * successes / runs}
+                         for robot, strategy, broken, successes in rows])
+
+
+ROWS = [("q", "r", "none", 10), ("q", "a", "none", 9), ("q", "m", "none", 2),
+        ("q", "r", "0", 5), ("q", "a", "0", 10), ("q", "m", "0", 9),
+        ("q", "r", "1", 6), ("q", "a", "1", 9), ("q", "m", "1", 9),
+        ("q", "r", "2", 4), ("q", "a", "2", 8), ("q", "m", "2", 10),
+        ("q", "r", "0-1", 3), ("q", "a", "0-1", 7), ("q", "m", "0-1", 7)]
+
+
+def test_paired_difference_is_the_mean_over_sets_with_an_interval_around_it():
+    out = evidence.paired(table(ROWS)).set_index(["levels", "pair"])
+    a_m = out.loc[("1", "a - m")]
+    # per set a - m: +10, 0, -20 points -> mean -3.33; a wins one, loses one, ties one
+    assert a_m["difference"] == pytest.approx(-10 / 3)
+    assert (a_m["wins"], a_m["losses"], a_m["ties"]) == (1, 1, 1)
+    assert a_m["low"] <= a_m["difference"] <= a_m["high"]
+    assert a_m["low"] >= -20 and a_m["high"] <= 10  # a bootstrap mean lies within the sets' range
+    assert a_m["p"] == pytest.approx(1.0) and a_m["test"] == "sign test over sets"
+    a_r = out.loc[("1", "a - r")]  # a wins all three sets: +50, +30, +40
+    assert a_r["difference"] == pytest.approx(40.0) and a_r["wins"] == 3
+    assert a_r["p"] == pytest.approx(0.25)  # two-sided sign test, 3 of 3
+
+
+def test_a_level_of_one_set_compares_runs_and_pooled_levels_pool_sets():
+    out = evidence.paired(table(ROWS)).set_index(["levels", "pair"])
+    healthy = out.loc[("0", "a - m")]
+    assert healthy["sets"] == 1 and np.isnan(healthy["low"]) and healthy["test"].startswith("Fisher")
+    assert healthy["difference"] == pytest.approx(70.0) and healthy["p"] < 0.01  # 9/10 against 2/10
+    assert out.loc[("1-2", "m - r"), "sets"] == 4
+
+
+def test_the_bootstrap_is_seeded():
+    assert evidence.paired(table(ROWS)).equals(evidence.paired(table(ROWS)))
+
+
+def test_rates_count_runs_and_give_both_intervals():
+    out = evidence.rates(table(ROWS)).set_index(["levels", "strategy"])
+    r1 = out.loc[("1", "r")]
+    assert (r1["runs"], r1["successes"]) == (30, 15) and r1["rate"] == pytest.approx(50.0)
+    assert r1["rate_low"] < 50 < r1["rate_high"]
+    assert 40 <= r1["sets_low"] <= 50 <= r1["sets_high"] <= 60  # resampled sets: 4-6 of 10 each
+    assert list(out.loc["0"].index) == ["r", "a", "m"] and np.isnan(out.loc[("0", "r"), "sets_low"])
+
+
+def test_survival_is_the_share_of_runs_still_searching():
+    rows = [{"robot": "q", "strategy": "r", "level": 0, "broken": "none", "reached_at": k}
+            for k in (10, 20, 20, 40)] + [{"robot": "q", "strategy": "r", "level": 0, "broken": "none",
+                                           "reached_at": None}] * 4
+    out = evidence.survival(pd.DataFrame(rows), k_max=30, k_extended=50, step=10).set_index("k")
+    # 8 runs: reached at 10, 20, 20, 40, four never (censored at k_extended = 50)
+    assert out.loc[0, "percent"] == 100.0
+    assert out.loc[10, "percent"] == pytest.approx(87.5)
+    assert out.loc[30, "percent"] == pytest.approx(62.5)  # K_max is on the grid
+    assert out.loc[50, "percent"] == pytest.approx(50.0)
+    assert (out["low"] <= out["percent"]).all() and (out["percent"] <= out["high"]).all()
+
+
+def test_hull_is_the_area_of_the_executed_end_points_beside_the_sratio():
+    def primitive(x, y, feasible=True):
+        return {"end_pose": {"x": x, "y": y}, "feasible": feasible}
+
+    details = [{"robot": "q", "strategy": "m", "broken": "1",
+                "primitives": [primitive(0, 0), primitive(2, 0), primitive(2, 3), primitive(9, 9, False)]}]
+    out = evidence.hulls(details, table([("q", "m", "1", 7)]))
+    assert out.loc[0, "hull"] == pytest.approx(3.0) and out.loc[0, "sratio"] == 70.0
+
+
+def test_the_tables_run_on_real_trial_rows():
+    trials = pd.DataFrame([{"robot": "q", "strategy": s, "broken": b, "level": failure.level(b), "run": k,
+                            "success": k < n, "iterations": 5, "reached_at": 5 if k < n else None}
+                           for s, b, n in (("r", "1", 2), ("m", "1", 3), ("r", "2", 1), ("m", "2", 4)) for k in range(4)])
+    out = evidence.paired(sratio.sratio(trials))
+    assert out.set_index("pair").loc["m - r", "difference"] == pytest.approx(100 * (1 / 4 + 3 / 4) / 2)
