@@ -27,15 +27,16 @@ def test_learning_and_evaluation_ran_for_every_strategy(smoke_study):
 
 
 def test_report_holds_every_figure(smoke_study):
-    for name in ("fig07", "fig08_quadropod_2-6", "fig09", "fig10", "fig10_budget", "fig11", "fig12", "convergence"):
+    for name in ("fig07", "fig08_quadropod_2-6", "fig09", "fig10", "fig10_budget", "fig11", "fig12", "convergence",
+                 "survival", "hull"):
         assert (smoke_study / f"results/figures/{name}.png").stat().st_size > 0
         assert (smoke_study / f"results/figures/{name}.pdf").stat().st_size > 0
     run = snakemake(smoke_study, "--report", "results/report.html")
     assert run.returncode == 0, run.stderr[-3000:]
     html = (smoke_study / "results/report.html").read_text(errors="ignore")
     for name in ("fig07.png", "fig09.png", "fig10.png", "fig10_budget.png", "fig11.png", "fig12.png", "convergence.png",
-                 "sratio.csv", "summary.csv", "budget.csv",
-                 "fig10.csv", "speed.csv", "trials.csv"):
+                 "survival.png", "hull.png", "sratio.csv", "summary.csv", "budget.csv",
+                 "fig10.csv", "speed.csv", "trials.csv", "rates.csv", "paired.csv", "survival.csv", "hull.csv"):
         assert name in html
 
 
