@@ -5,7 +5,8 @@
 
 Per robot, level and strategy: the share of failure sets at s-ratio 100 % with its 95 % Wilson
 interval over the sets, at K_max and at k_extended; the budget k at which a share first reaches
-70 % (the paper's "more than 70 %" for the Lizard's m); and, where trials.csv is there, what
+70 % (the paper's "more than 70 %" for the Lizard's m); per-run success and the paired
+differences between strategies (rates.csv, paired.csv); and, where trials.csv is there, what
 the runs past K_max cost in simulations.
 """
 
@@ -55,6 +56,29 @@ def pooled(budget: pd.DataFrame, robot: str, levels, k_max: int) -> str:
     return "\n".join(lines)
 
 
+def paired(rates: pd.DataFrame, differences: pd.DataFrame) -> str:
+    """Per robot and level: each strategy's per-run success with its intervals, and the paired
+    differences over the same sets with their bootstrap intervals and sign tests."""
+    rows = ["| robot | levels | per-run success r / a / m [95 % interval over sets] | a - m | a - r | m - r |",
+            "| --- | --- | --- | --- | --- | --- |"]
+    for (robot, levels), sub in rates.groupby(["robot", "levels"], sort=False):
+        def rate(r):
+            low, high = (r.sets_low, r.sets_high) if pd.notna(r.sets_low) else (r.rate_low, r.rate_high)
+            return f"{r.rate:.1f} [{low:.1f}-{high:.1f}]"
+        success = " / ".join(rate(r) for r in sub.set_index("strategy").reindex(list(STRATEGIES)).dropna(how="all").itertuples())
+        cells = []
+        for pair in ("a - m", "a - r", "m - r"):
+            d = differences[(differences.robot == robot) & (differences.levels == levels) & (differences.pair == pair)]
+            if d.empty:
+                cells.append("-")
+                continue
+            d = d.iloc[0]
+            interval = f" [{d.low:+.1f}, {d.high:+.1f}]" if pd.notna(d.low) else ""
+            cells.append(f"{d.difference:+.1f}{interval}, {d.wins}/{d.losses}/{d.ties}, p = {d.p:.2g}")
+        rows.append(f"| {robot} | {levels} | {success} | " + " | ".join(cells) + " |")
+    return "\n".join(rows)
+
+
 def cost(trials: pd.DataFrame) -> str:
     base, extra = trials.simulations.sum(), trials.extension_simulations.sum()
     missed = (~trials.success).sum()
@@ -78,6 +102,10 @@ def main(argv=None) -> int:
     for robot in sorted(budget.robot.unique()):
         levels = sorted(level for level in budget[budget.robot == robot].level.unique() if level > 0)
         print(pooled(budget, robot, levels, args.k_max))
+    if (args.tables / "paired.csv").exists():
+        print()
+        print(paired(pd.read_csv(args.tables / "rates.csv", dtype={"levels": str}),
+                     pd.read_csv(args.tables / "paired.csv", dtype={"levels": str})))
     if (args.tables / "trials.csv").exists():
         trials = pd.read_csv(args.tables / "trials.csv")
         print(cost(trials))
