@@ -56,26 +56,30 @@ def pooled(budget: pd.DataFrame, robot: str, levels, k_max: int) -> str:
     return "\n".join(lines)
 
 
-def paired(rates: pd.DataFrame, differences: pd.DataFrame) -> str:
-    """Per robot and level: each strategy's per-run success with its intervals, and the paired
-    differences over the same sets with their bootstrap intervals and sign tests."""
-    rows = ["| robot | levels | per-run success r / a / m [95 % interval over sets] | a - m | a - r | m - r |",
+def paired(rates: pd.DataFrame, differences: pd.DataFrame, measure: str = "success") -> str:
+    """Per robot and level: each strategy's mean over sets of `measure` with its interval over
+    the sets, and the paired differences over the same sets with their intervals and sign tests."""
+    unit = "per-run success [%]" if measure == "success" else "mean speed [module sizes per primitive]"
+    rows = [f"| robot | levels | {unit}, r / a / m [95 % interval over sets] | a - m | a - r | m - r |",
             "| --- | --- | --- | --- | --- | --- |"]
+    rates, differences = rates[rates.measure == measure], differences[differences.measure == measure]
+    digits = 1 if measure == "success" else 2
     for (robot, levels), sub in rates.groupby(["robot", "levels"], sort=False):
-        def rate(r):
-            low, high = (r.sets_low, r.sets_high) if pd.notna(r.sets_low) else (r.rate_low, r.rate_high)
-            return f"{r.rate:.1f} [{low:.1f}-{high:.1f}]"
-        success = " / ".join(rate(r) for r in sub.set_index("strategy").reindex(list(STRATEGIES)).dropna(how="all").itertuples())
         cells = []
+        for r in sub.itertuples():
+            interval = f" [{r.low:.{digits}f}-{r.high:.{digits}f}]" if pd.notna(r.low) else ""
+            cells.append(f"{r.mean:.{digits}f}{interval}")
+        row = [robot, levels, " / ".join(cells)]
         for pair in ("a - m", "a - r", "m - r"):
             d = differences[(differences.robot == robot) & (differences.levels == levels) & (differences.pair == pair)]
             if d.empty:
-                cells.append("-")
+                row.append("-")
                 continue
             d = d.iloc[0]
-            interval = f" [{d.low:+.1f}, {d.high:+.1f}]" if pd.notna(d.low) else ""
-            cells.append(f"{d.difference:+.1f}{interval}, {d.wins}/{d.losses}/{d.ties}, p = {d.p:.2g}")
-        rows.append(f"| {robot} | {levels} | {success} | " + " | ".join(cells) + " |")
+            interval = f" [{d.low:+.{digits}f}, {d.high:+.{digits}f}]" if pd.notna(d.low) else ""
+            test = f", p = {d.p:.2g}" if pd.notna(d.p) else ""
+            row.append(f"{d.difference:+.{digits}f}{interval}, {d.wins}/{d.losses}/{d.ties}{test}")
+        rows.append("| " + " | ".join(row) + " |")
     return "\n".join(rows)
 
 
@@ -104,8 +108,11 @@ def main(argv=None) -> int:
         print(pooled(budget, robot, levels, args.k_max))
     if (args.tables / "paired.csv").exists():
         print()
-        print(paired(pd.read_csv(args.tables / "rates.csv", dtype={"levels": str}),
-                     pd.read_csv(args.tables / "paired.csv", dtype={"levels": str})))
+        rates = pd.read_csv(args.tables / "rates.csv", dtype={"levels": str})
+        differences = pd.read_csv(args.tables / "paired.csv", dtype={"levels": str})
+        for measure in ("success", "speed"):
+            print()
+            print(paired(rates, differences, measure))
     if (args.tables / "trials.csv").exists():
         trials = pd.read_csv(args.tables / "trials.csv")
         print(cost(trials))

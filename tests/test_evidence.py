@@ -6,10 +6,11 @@ from modexp import evidence, failure, sratio
 
 
 def table(rows, runs=10):
-    """A hand-made s-ratio table: (robot, strategy, broken, successes out of `runs`)."""
+    """Hand-made per-set rows: (robot, strategy, broken, successes out of `runs`); speed = successes / 2."""
     return pd.DataFrame([{"robot": robot, "strategy": strategy, "broken": broken, "level": failure.level(broken),
-                          "runs": runs, "successes": successes, "sratio": 100.0 * successes / runs}
-                         for robot, strategy, broken, successes in rows])
+                          "runs": runs, "successes": successes, "success": 100.0 * successes / runs,
+                          "sratio": 100.0 * successes / runs,
+                          "speed": successes / 2} for robot, strategy, broken, successes in rows])
 
 
 ROWS = [("q", "r", "none", 10), ("q", "a", "none", 9), ("q", "m", "none", 2),
@@ -20,7 +21,7 @@ ROWS = [("q", "r", "none", 10), ("q", "a", "none", 9), ("q", "m", "none", 2),
 
 
 def test_paired_difference_is_the_mean_over_sets_with_an_interval_around_it():
-    out = evidence.paired(table(ROWS)).set_index(["levels", "pair"])
+    out = evidence.paired(table(ROWS)).set_index(["measure", "levels", "pair"]).loc["success"]
     a_m = out.loc[("1", "a - m")]
     # per set a - m: +10, 0, -20 points -> mean -3.33; a wins one, loses one, ties one
     assert a_m["difference"] == pytest.approx(-10 / 3)
@@ -34,11 +35,17 @@ def test_paired_difference_is_the_mean_over_sets_with_an_interval_around_it():
 
 
 def test_a_level_of_one_set_compares_runs_and_pooled_levels_pool_sets():
-    out = evidence.paired(table(ROWS)).set_index(["levels", "pair"])
+    out = evidence.paired(table(ROWS)).set_index(["measure", "levels", "pair"]).loc["success"]
     healthy = out.loc[("0", "a - m")]
     assert healthy["sets"] == 1 and np.isnan(healthy["low"]) and healthy["test"].startswith("Fisher")
     assert healthy["difference"] == pytest.approx(70.0) and healthy["p"] < 0.01  # 9/10 against 2/10
     assert out.loc[("1-2", "m - r"), "sets"] == 4
+
+
+def test_speed_is_compared_on_the_same_sets():
+    out = evidence.paired(table(ROWS)).set_index(["measure", "levels", "pair"]).loc["speed"]
+    assert out.loc[("1", "a - r"), "difference"] == pytest.approx(2.0)  # speeds are successes / 2
+    assert out.loc[("0", "a - m"), "test"] == "one set: none" and np.isnan(out.loc[("0", "a - m"), "p"])
 
 
 def test_the_bootstrap_is_seeded():
@@ -46,12 +53,20 @@ def test_the_bootstrap_is_seeded():
 
 
 def test_rates_count_runs_and_give_both_intervals():
-    out = evidence.rates(table(ROWS)).set_index(["levels", "strategy"])
-    r1 = out.loc[("1", "r")]
-    assert (r1["runs"], r1["successes"]) == (30, 15) and r1["rate"] == pytest.approx(50.0)
-    assert r1["rate_low"] < 50 < r1["rate_high"]
-    assert 40 <= r1["sets_low"] <= 50 <= r1["sets_high"] <= 60  # resampled sets: 4-6 of 10 each
-    assert list(out.loc["0"].index) == ["r", "a", "m"] and np.isnan(out.loc[("0", "r"), "sets_low"])
+    out = evidence.rates(table(ROWS)).set_index(["measure", "levels", "strategy"], drop=False)
+    r1 = out.loc[("success", "1", "r")]
+    assert (r1["runs"], r1["successes"]) == (30, 15) and r1["mean"] == pytest.approx(50.0)
+    assert r1["wilson_low"] < 50 < r1["wilson_high"]
+    assert 40 <= r1["low"] <= 50 <= r1["high"] <= 60  # resampled sets: 4-6 of 10 each
+    assert out.loc[("speed", "1", "r"), "mean"] == pytest.approx(2.5)
+    healthy = out[(out.measure == "success") & (out.levels == "0")]
+    assert list(healthy.strategy) == ["r", "a", "m"] and np.isnan(out.loc[("success", "0", "r"), "low"])
+
+
+def test_per_set_joins_the_primitives_mean_speed():
+    speed = pd.DataFrame([{"robot": "q", "level": 1, "broken": "1", "strategy": "r", "speed": v} for v in (1.0, 3.0)])
+    sets = evidence.per_set(table([("q", "r", "1", 4)]).drop(columns=["success", "speed", "sratio"]), speed)
+    assert sets.loc[0, "speed"] == 2.0 and sets.loc[0, "success"] == 40.0
 
 
 def test_survival_is_the_share_of_runs_still_searching():
@@ -77,9 +92,10 @@ def test_hull_is_the_area_of_the_executed_end_points_beside_the_sratio():
     assert out.loc[0, "hull"] == pytest.approx(3.0) and out.loc[0, "sratio"] == 70.0
 
 
-def test_the_tables_run_on_real_trial_rows():
+def test_the_tables_run_on_trial_rows():
     trials = pd.DataFrame([{"robot": "q", "strategy": s, "broken": b, "level": failure.level(b), "run": k,
                             "success": k < n, "iterations": 5, "reached_at": 5 if k < n else None}
                            for s, b, n in (("r", "1", 2), ("m", "1", 3), ("r", "2", 1), ("m", "2", 4)) for k in range(4)])
-    out = evidence.paired(sratio.sratio(trials))
-    assert out.set_index("pair").loc["m - r", "difference"] == pytest.approx(100 * (1 / 4 + 3 / 4) / 2)
+    speed = pd.DataFrame(columns=["robot", "level", "broken", "strategy", "speed"])
+    out = evidence.paired(evidence.per_set(sratio.sratio(trials), speed)).set_index(["measure", "pair"])
+    assert out.loc[("success", "m - r"), "difference"] == pytest.approx(100 * (1 / 4 + 3 / 4) / 2)

@@ -152,9 +152,10 @@ def cmd_tables(args) -> None:
     rrt = _settings(args.settings)["rrt"]
     k_max, k_ext = rrt["k_max"], k_extended(rrt)
     tables = {"sratio": table, "summary": sratio.summary(table, speed, trials), "fig10": sratio.curve(table), "speed": speed,
-              "trials": trials, "budget": sratio.budget(trials, k_max, k_ext), "rates": evidence.rates(table),
-              "paired": evidence.paired(table), "survival": evidence.survival(trials, k_max, k_ext),
-              "hull": evidence.hulls(details, table)}
+              "trials": trials, "budget": sratio.budget(trials, k_max, k_ext)}
+    sets = evidence.per_set(table, speed)
+    tables |= {"rates": evidence.rates(sets), "paired": evidence.paired(sets),
+               "survival": evidence.survival(trials, k_max, k_ext), "hull": evidence.hulls(details, table)}
     for name, frame in tables.items():
         with atomic_path(f"{args.out_dir}/{name}.csv") as tmp:
             frame.to_csv(tmp, index=False, float_format="%.6g")

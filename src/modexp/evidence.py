@@ -26,9 +26,21 @@ SEED = 0  # the bootstrap's own seed: the same trials give the same intervals
 SURVIVAL_STEP = 5  # iterations between the points of survival.csv
 
 
-def _levels(table: pd.DataFrame):
+MEASURES = ("success", "speed")  # % of a set's runs that reached the goal; its primitives' mean speed
+
+
+def per_set(table: pd.DataFrame, speed: pd.DataFrame) -> pd.DataFrame:
+    """Per robot, failure set and strategy: its runs and successes, `success` (% of the runs,
+    the s-ratio) and `speed` (mean executed speed of its primitives, module sizes per primitive)."""
+    keys = ["robot", "level", "broken", "strategy"]
+    mean_speed = speed.groupby(keys)["speed"].mean().rename("speed")
+    out = table[keys + ["runs", "successes"]].join(mean_speed, on=keys)
+    return out.assign(success=100.0 * out["successes"] / out["runs"])
+
+
+def _levels(sets: pd.DataFrame):
     """Each level of each robot, then its failure levels (1 and up) pooled: (robot, label, rows)."""
-    for robot, sub in table.groupby("robot", sort=True):
+    for robot, sub in sets.groupby("robot", sort=True):
         for level, rows in sub.groupby("level", sort=True):
             yield robot, str(level), rows
         failed = sub[sub.level > 0]
@@ -36,66 +48,74 @@ def _levels(table: pd.DataFrame):
             yield robot, f"{failed.level.min()}-{failed.level.max()}", failed
 
 
-def _interval(samples: tuple, statistic) -> tuple[float, float]:
-    """A percentile bootstrap interval, resampling the tuple's arrays together (paired)."""
-    if len(samples[0]) < 2:
+def _interval(values) -> tuple[float, float]:
+    """A percentile bootstrap interval of the mean over failure sets (none for one set)."""
+    values = np.asarray(values, dtype=float)
+    if len(values) < 2:
         return np.nan, np.nan
-    result = bootstrap(samples, statistic, paired=True, vectorized=False, n_resamples=RESAMPLES,
-                       confidence_level=CONFIDENCE, method="percentile", random_state=np.random.default_rng(SEED))
+    result = bootstrap((values,), np.mean, n_resamples=RESAMPLES, confidence_level=CONFIDENCE,
+                       method="percentile", random_state=np.random.default_rng(SEED))
     return float(result.confidence_interval.low), float(result.confidence_interval.high)
 
 
-def rates(table: pd.DataFrame) -> pd.DataFrame:
-    """Per robot, level and strategy: the % of runs that reached the goal by K_max, with the
-    Wilson interval over runs (runs independent) and a bootstrap interval over failure sets
-    (runs of one set share its primitives; the wider of the two is the honest one)."""
+def rates(sets: pd.DataFrame) -> pd.DataFrame:
+    """Per robot, level (and the failed levels pooled), strategy and measure: the mean over
+    the failure sets with a bootstrap interval over them (runs of one set share its
+    primitives; every set has rrt.runs runs, so the mean success is the per-run success); for
+    success also the runs and successes with the Wilson interval over runs, which takes the
+    runs as independent (the narrower, optimistic interval)."""
     rows = []
-    for robot, levels, sub in _levels(table):
+    for robot, levels, sub in _levels(sets):
         for strategy in STRATEGIES:
             group = sub[sub.strategy == strategy]
-            if group.empty:
-                continue
-            successes, runs = group["successes"].to_numpy(), group["runs"].to_numpy()
-            low, high = wilson([successes.sum()], [runs.sum()], CONFIDENCE)
-            set_low, set_high = _interval((successes, runs), lambda s, n: 100.0 * s.sum() / n.sum())
-            rows.append({"robot": robot, "levels": levels, "strategy": strategy, "sets": len(group),
-                         "runs": int(runs.sum()), "successes": int(successes.sum()),
-                         "rate": 100.0 * successes.sum() / runs.sum(), "rate_low": low[0], "rate_high": high[0],
-                         "sets_low": set_low, "sets_high": set_high})
-    return pd.DataFrame(rows)
+            for measure in MEASURES if len(group) else ():
+                low, high = _interval(group[measure])
+                row = {"robot": robot, "levels": levels, "strategy": strategy, "measure": measure, "sets": len(group),
+                       "mean": float(group[measure].mean()), "low": low, "high": high}
+                if measure == "success":
+                    runs, successes = int(group["runs"].sum()), int(group["successes"].sum())
+                    wilson_low, wilson_high = wilson([successes], [runs], CONFIDENCE)
+                    row |= {"runs": runs, "successes": successes, "wilson_low": wilson_low[0],
+                            "wilson_high": wilson_high[0]}
+                rows.append(row)
+    return pd.DataFrame(rows, columns=["robot", "levels", "strategy", "measure", "sets", "mean", "low", "high", "runs",
+                                       "successes", "wilson_low", "wilson_high"])
 
 
-def paired(table: pd.DataFrame, pairs=PAIRS) -> pd.DataFrame:
-    """Per robot and level, strategy x against y on the same failure sets: the mean of the
-    per-set differences of per-run success (points of s-ratio), with a bootstrap interval over
-    the sets, how many sets each wins, and a two-sided sign test over the sets that differ.
-    A level of one set (the healthy robot) compares its runs instead: Fisher's exact test,
-    no interval over sets."""
-    wide = table.pivot_table(index=["robot", "level", "broken"], columns="strategy", values=["successes", "runs"])
+def paired(sets: pd.DataFrame, pairs=PAIRS) -> pd.DataFrame:
+    """Per robot, level and measure, strategy x against y on the same failure sets: the mean of
+    the per-set differences (points of s-ratio, or module sizes per primitive), with a
+    bootstrap interval over the sets, the sets x wins, loses and ties, and a two-sided sign
+    test over the sets that differ. A level of one set (the healthy robot) compares the
+    success of its runs instead, by Fisher's exact test, with no interval."""
+    index = ["robot", "level", "broken"]
+    wide = sets.pivot_table(index=index, columns="strategy", values=["successes", "runs", *MEASURES])
     rows = []
-    for robot, levels, sub in _levels(table):
-        cells = wide.loc[sub.drop_duplicates(["robot", "level", "broken"]).set_index(["robot", "level", "broken"]).index]
-        for x, y in pairs:
-            if x not in cells["runs"] or y not in cells["runs"]:
-                continue
-            both = cells[[("runs", x), ("runs", y)]].notna().all(axis=1)
-            sx, nx = cells[("successes", x)][both].to_numpy(), cells[("runs", x)][both].to_numpy()
-            sy, ny = cells[("successes", y)][both].to_numpy(), cells[("runs", y)][both].to_numpy()
-            if not len(sx):
-                continue
-            diff = 100.0 * (sx / nx - sy / ny)
-            low, high = _interval((diff,), np.mean)
-            wins, losses = int((diff > 0).sum()), int((diff < 0).sum())
-            if len(diff) > 1:
-                test, p = "sign test over sets", binomtest(wins, wins + losses).pvalue if wins + losses else 1.0
-            else:
-                test = "Fisher's exact test over runs"
-                p = fisher_exact([[sx[0], nx[0] - sx[0]], [sy[0], ny[0] - sy[0]]]).pvalue
-            rows.append({"robot": robot, "levels": levels, "pair": f"{x} - {y}", "sets": len(diff),
-                         "difference": float(diff.mean()), "low": low, "high": high, "wins": wins,
-                         "losses": losses, "ties": len(diff) - wins - losses, "p": float(p), "test": test})
-    return pd.DataFrame(rows, columns=["robot", "levels", "pair", "sets", "difference", "low", "high", "wins", "losses",
-                                       "ties", "p", "test"])
+    for robot, levels, sub in _levels(sets):
+        cells = wide.loc[pd.MultiIndex.from_frame(sub[index].drop_duplicates())]
+        for measure in [m for m in MEASURES if m in cells.columns.get_level_values(0)]:
+            for x, y in pairs:
+                if x not in cells[measure] or y not in cells[measure]:
+                    continue
+                both = cells[[(measure, x), (measure, y)]].dropna()
+                if both.empty:
+                    continue
+                diff = (both[(measure, x)] - both[(measure, y)]).to_numpy()
+                low, high = _interval(diff)
+                wins, losses = int((diff > 0).sum()), int((diff < 0).sum())
+                if len(diff) > 1:
+                    test, p = "sign test over sets", binomtest(wins, wins + losses).pvalue if wins + losses else 1.0
+                elif measure == "success":
+                    (sx, sy), (nx, ny) = cells.loc[both.index[0], "successes"][[x, y]], cells.loc[both.index[0], "runs"][[x, y]]
+                    test, p = "Fisher's exact test over runs", fisher_exact([[sx, nx - sx], [sy, ny - sy]]).pvalue
+                else:
+                    test, p = "one set: none", np.nan
+                rows.append({"robot": robot, "levels": levels, "measure": measure, "pair": f"{x} - {y}",
+                             "sets": len(diff), "difference": float(diff.mean()), "low": low, "high": high,
+                             "wins": wins, "losses": losses, "ties": len(diff) - wins - losses, "p": float(p),
+                             "test": test})
+    return pd.DataFrame(rows, columns=["robot", "levels", "measure", "pair", "sets", "difference", "low", "high",
+                                       "wins", "losses", "ties", "p", "test"])
 
 
 def survival(trials: pd.DataFrame, k_max: int, k_extended: int, step: int = SURVIVAL_STEP) -> pd.DataFrame:
