@@ -99,3 +99,12 @@ def test_the_tables_run_on_trial_rows():
     speed = pd.DataFrame(columns=["robot", "level", "broken", "strategy", "speed"])
     out = evidence.paired(evidence.per_set(sratio.sratio(trials), speed)).set_index(["measure", "pair"])
     assert out.loc[("success", "m - r"), "difference"] == pytest.approx(100 * (1 / 4 + 3 / 4) / 2)
+
+
+def test_the_hull_figure_of_a_healthy_only_study_draws_its_healthy_sets(tmp_path):
+    from modexp import figures
+
+    hull = pd.DataFrame([{"robot": "sbot", "level": 0, "broken": "none", "strategy": s, "hull": h, "sratio": v}
+                         for s, h, v in (("r", 5.0, 100.0), ("m", 7.0, 95.0))])
+    figures.hull_sratio(hull, tmp_path / "hull.png")
+    assert (tmp_path / "hull.png").stat().st_size > 0 and (tmp_path / "hull.pdf").exists()

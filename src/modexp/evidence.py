@@ -152,9 +152,9 @@ def hulls(details: list[dict], table: pd.DataFrame) -> pd.DataFrame:
 
 
 def hull_correlation(hull: pd.DataFrame) -> pd.DataFrame:
-    """Per robot and strategy, over the failed sets: Spearman's rank correlation of hull and s-ratio."""
+    """Per robot and strategy, over the sets given: Spearman's rank correlation of hull and s-ratio."""
     rows = []
-    for (robot, strategy), group in hull[hull.level > 0].groupby(["robot", "strategy"], sort=True):
+    for (robot, strategy), group in hull.groupby(["robot", "strategy"], sort=True):
         rho, p = spearmanr(group["hull"], group["sratio"]) if group["sratio"].nunique() > 1 else (np.nan, np.nan)
         rows.append({"robot": robot, "strategy": strategy, "sets": len(group), "spearman": float(rho), "p": float(p)})
     return _in_order(pd.DataFrame(rows, columns=["robot", "strategy", "sets", "spearman", "p"]), ["robot", "strategy"])

@@ -304,10 +304,12 @@ def survival(table, k_max: int, png) -> None:
 
 def hull_sratio(table, png) -> None:
     """Does m's cost predict planning? Per robot, each failed set's hull of the executed end
-    points against its s-ratio, per strategy, with Spearman's rank correlation."""
+    points against its s-ratio, per strategy, with Spearman's rank correlation (the healthy
+    sets where a study has no failed ones)."""
     from .evidence import hull_correlation
 
-    table = table[table.level > 0]
+    if (table.level > 0).any():
+        table = table[table.level > 0]
     robots = sorted(table["robot"].unique())
     rho = hull_correlation(table).set_index(["robot", "strategy"])
     fig, axes = plt.subplots(1, len(robots), figsize=(4.2 * len(robots), 3.6), squeeze=False)
@@ -318,7 +320,7 @@ def hull_sratio(table, png) -> None:
                 r = rho.loc[(robot, strategy), "spearman"]
                 ax.plot(sub.hull, sub.sratio, "o", ms=4, alpha=0.7, color=COLOURS[strategy],
                         label=f"{LABELS[strategy]} (Spearman {r:.2f})")
-        ax.set_title(f"{robot}, failed sets", fontsize=9)
+        ax.set_title(f"{robot}, {'failed' if (table.level > 0).any() else 'healthy'} sets", fontsize=9)
         ax.set_xlabel("hull of the end points [module sizes$^2$]")
         ax.set_ylim(-3, 103)
         ax.grid(alpha=0.3)
