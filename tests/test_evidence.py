@@ -108,3 +108,14 @@ def test_the_hull_figure_of_a_healthy_only_study_draws_its_healthy_sets(tmp_path
                          for s, h, v in (("r", 5.0, 100.0), ("m", 7.0, 95.0))])
     figures.hull_sratio(hull, tmp_path / "hull.png")
     assert (tmp_path / "hull.png").stat().st_size > 0 and (tmp_path / "hull.pdf").exists()
+
+
+def test_scenarios_compare_each_strategy_against_the_first_scenario_on_the_same_sets():
+    base = table(ROWS)
+    better = base.assign(successes=base["successes"].clip(upper=8) + 2)
+    better = better.assign(success=100.0 * better.successes / better.runs)
+    out = evidence.across({"base": base, "more": better[better.strategy == "m"]}).set_index(["measure", "levels", "pair"])
+    assert {"base:a - base:m", "more:m - base:r", "more:m - base:m"} <= set(out.loc["success"].index.get_level_values(1))
+    assert "more:a - more:m" not in out.loc["success"].index.get_level_values(1)  # more has m only
+    # m at level 1: 9, 9, 10 -> 10, 10, 10 successes of 10: +10, +10, 0 points
+    assert out.loc[("success", "1", "more:m - base:m"), "difference"] == pytest.approx(20 / 3)

@@ -141,6 +141,8 @@ def test_scenarios_run_side_by_side_and_share_what_they_do_not_change(smoke_stud
     assert list(summary.columns[:4]) == ["scenario", "robot", "level", "strategy"]
     assert set(summary.scenario) == {"narrow", "wide"} and (results / "scenarios/comparison.png").stat().st_size
     assert (results / "scenarios/wide/figures/fig10.png").stat().st_size
+    paired = pd.read_csv(results / "scenarios/paired.csv").set_index(["measure", "pair"])
+    assert {"narrow:a - narrow:m", "wide:a - wide:m", "wide:m - narrow:m"} <= set(paired.loc["success"].index)
     report = snakemake(workdir, "scenarios", "--report", "results/scenarios/report.html", overlays=[overlay])
     assert report.returncode == 0, report.stderr[-3000:]
     html = (results / "scenarios/report.html").read_text(errors="ignore")

@@ -211,16 +211,21 @@ def cmd_record(args) -> None:
 
 
 def cmd_compare(args) -> None:
-    from . import figures
+    from . import evidence, figures
     from .io import atomic_path, read_table
     from .study import compare
 
-    if len(args.names) != len(args.summaries):
-        raise ValueError(f"--names names {len(args.names)} scenarios for {len(args.summaries)} summaries")
+    if not len(args.names) == len(args.summaries) == len(args.sratio) == len(args.speed):
+        raise ValueError(f"--names names {len(args.names)} scenarios for {len(args.summaries)} summaries,"
+                         f" {len(args.sratio)} s-ratio and {len(args.speed)} speed tables")
     table = compare({name: read_table(path, ["robot", "level", "strategy", "share_100"])
                      for name, path in zip(args.names, args.summaries)})
-    with atomic_path(args.out) as tmp:
-        table.to_csv(tmp, index=False, float_format="%.6g")
+    sets = {name: evidence.per_set(read_table(sratio, ["robot", "level", "broken", "strategy", "runs", "successes"]),
+                                   read_table(speed, ["robot", "level", "broken", "strategy", "speed"]))
+            for name, sratio, speed in zip(args.names, args.sratio, args.speed)}
+    for frame, out in ((table, args.out), (evidence.across(sets), args.paired)):
+        with atomic_path(out) as tmp:
+            frame.to_csv(tmp, index=False, float_format="%.6g")
     figures.comparison(table, args.figure)
 
 
@@ -374,7 +379,10 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("compare", help="scenarios side by side: their summaries in one table and a figure")
     p.add_argument("--summaries", nargs="+", required=True, help="each scenario's tables/summary.csv")
     p.add_argument("--names", nargs="+", required=True, help="the scenarios' names, in the same order")
+    p.add_argument("--sratio", nargs="+", required=True, help="each scenario's tables/sratio.csv, in the same order")
+    p.add_argument("--speed", nargs="+", required=True, help="each scenario's tables/speed.csv, in the same order")
     p.add_argument("--out", required=True, help="output CSV (results/scenarios/summary.csv)")
+    p.add_argument("--paired", required=True, help="output CSV of the paired comparisons (results/scenarios/paired.csv)")
     p.add_argument("--figure", required=True, help="output PNG (a PDF is written beside it)")
     p.set_defaults(func=cmd_compare)
     p = sub.add_parser("figure", help="one of the paper's figures")

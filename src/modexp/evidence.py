@@ -118,6 +118,20 @@ def paired(sets: pd.DataFrame, pairs=PAIRS) -> pd.DataFrame:
                                        "wins", "losses", "ties", "p", "test"])
 
 
+def across(sets: dict[str, pd.DataFrame]) -> pd.DataFrame:
+    """Scenarios on the same failure sets (their per-set tables by name, the first the
+    reference): each scenario's own strategy pairs, and each strategy of every other scenario
+    against each of the reference's; a pair is named `scenario:strategy - scenario:strategy`."""
+    named = {name: frame.assign(strategy=name + ":" + frame["strategy"]) for name, frame in sets.items()}
+    strategies = {name: [s for s in STRATEGIES if f"{name}:{s}" in set(frame.strategy)] for name, frame in named.items()}
+    reference, *others = named
+    pairs = [(f"{name}:{x}", f"{name}:{y}") for name in named for x, y in PAIRS
+             if {x, y} <= set(strategies[name])]
+    pairs += [(f"{name}:{x}", f"{reference}:{y}") for name in others for x in strategies[name]
+              for y in strategies[reference]]
+    return paired(pd.concat(named.values(), ignore_index=True), pairs)
+
+
 def survival(trials: pd.DataFrame, k_max: int, k_extended: int, step: int = SURVIVAL_STEP) -> pd.DataFrame:
     """Per robot, level and strategy, the % of runs that have not reached the goal after k
     iterations (Kaplan-Meier; runs still searching at k_extended are censored there), with its

@@ -1,15 +1,19 @@
 # Scenarios (config `scenarios`, docs/scenarios.md): each scenario's study up to its tables and
 # figures under results/scenarios/{name}/, every stage output shared with the studies whose
-# inputs to it are equal (study.Studies), then every scenario's summary side by side.
+# inputs to it are equal (study.Studies), then every scenario's summary side by side and their
+# paired comparisons on the same failure sets.
 SCENARIOS = [root for root in STUDIES.configs if root != study.PLAIN]
 SCENARIO_NAMES = [root[len(study.SCENARIO_ROOT):-1] for root in SCENARIOS]
 
 
 rule compare:
     input:
-        [f"{root}tables/summary.csv" for root in SCENARIOS],
+        summaries=[f"{root}tables/summary.csv" for root in SCENARIOS],
+        sratio=[f"{root}tables/sratio.csv" for root in SCENARIOS],
+        speed=[f"{root}tables/speed.csv" for root in SCENARIOS],
     output:
         summary=report("results/scenarios/summary.csv", caption=caption("scenarios_summary"), category="Scenarios"),
+        paired=report("results/scenarios/paired.csv", caption=caption("scenarios_paired"), category="Scenarios"),
         png=report("results/scenarios/comparison.png", caption=caption("scenarios_comparison"), category="Scenarios"),
         pdf="results/scenarios/comparison.pdf",
     params:
@@ -18,8 +22,8 @@ rule compare:
     log:
         "results/logs/compare.log",
     shell:
-        "modexp compare --summaries {input} --names {params.names} --out {output.summary} --figure {output.png}"
-        " > {log} 2>&1"
+        "modexp compare --summaries {input.summaries} --sratio {input.sratio} --speed {input.speed}"
+        " --names {params.names} --out {output.summary} --paired {output.paired} --figure {output.png} > {log} 2>&1"
 
 
 rule scenarios:
