@@ -1,7 +1,8 @@
 # modexp: the study "Automatic learning of motion primitives for modular robots" as a workflow.
 # Each stage is one file in workflow/rules; every rule is thin and calls the modexp package.
 # Targets: all (default), models, learn, trials, tables, figures, results/figures/fig12.png,
-# scenarios; see docs/running.md for partial runs and docs/scenarios.md for scenarios. `videos`
+# scenarios, morphology; see docs/running.md for partial runs, docs/scenarios.md for scenarios
+# and docs/morphology.md for the random robots. `videos`
 # (workflow/rules/render.smk) is not part of `all`: it needs an OpenGL backend, and the study must
 # run on a machine without one.
 import json
@@ -17,13 +18,13 @@ configfile: os.path.join(workflow.basedir, "config/config.yaml")
 
 
 # A report describes the study that ran: its config as recorded beside its results
-# (results/study.json), not the config given at report time; the scenarios given are kept (each
-# is a study of its own, recorded in its own folder).
+# (results/study.json), not the config given at report time; the scenarios and the morphology
+# study given are kept (each is a study of its own, recorded in its own folder).
 if "--report" in sys.argv and os.path.exists("results/study.json"):
     with open("results/study.json") as recorded:
-        given = config.get("scenarios", {})
+        given = {key: config[key] for key in ("scenarios", "morphology") if key in config}
         config.clear()
-        config.update(json.load(recorded)["config"], scenarios=given)
+        config.update(json.load(recorded)["config"], **given)
 
 
 include: "workflow/rules/common.smk"
@@ -39,6 +40,7 @@ include: "workflow/rules/learn.smk"
 include: "workflow/rules/evaluate.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/scenarios.smk"
+include: "workflow/rules/morphology.smk"
 include: "workflow/rules/realitygap.smk"
 include: "workflow/rules/render.smk"
 
@@ -70,6 +72,9 @@ localrules:
     fig12,
     compare,
     scenarios,
+    morphology_summary,
+    morphology_gallery,
+    morphology,
     # the videos too: a cluster's compute nodes seldom have the system's OpenGL libraries
     render_plan,
     render_fig11,

@@ -11,6 +11,17 @@ threads: 2                      # rollout threads per heavy job (Snakemake threa
 strategies: [r, a, m]           # paper: the three recovery strategies; a subset evaluates (and learns) only those
 scenarios: {}                   # named variants of this study, each an overlay (docs/scenarios.md); `snakemake scenarios` runs them
 
+# Random module trees (the `morphology` target, docs/morphology.md): do task-based primitives
+# serve shapes that predefined ones cannot? Each robot runs healthy with r and m beside `beside`.
+morphology:
+  count: 20                     # random robots, rand01 ... rand20; robot k is drawn from (seed, k)
+  modules: [5, 14]              # least and most modules: the S-bot's 5 to the Lizard's 14
+  seed: 2015                    # the generator's seed; the study seed still seeds learning and planning
+  pitch_share: 0.5              # probability that a hinge pitches (else it yaws): the paper's robots mix both
+  branching: 0.5                # probability that a module joins any earlier one, not the last: chains and trees alike
+  faces: [front, back, left, right, top, bottom]   # every face: legs that hang down (as the Dog's) and modules on top
+  beside: [dog, sbot]           # the paper's unusual robots (Figs 5, 11), run beside the random ones
+
 module:
   size: 0.1                     # m; CoSMO modules are ~0.1 m cubes
   mass: 0.25                    # kg; a 0.1 m module with servo, battery and electronics

@@ -214,6 +214,23 @@ def cmd_compare(args) -> None:
     figures.comparison(table, args.figure)
 
 
+def cmd_morphology(args) -> None:
+    """The morphology study's summary (one row per healthy robot and strategy) and its figure."""
+    from . import figures, morphology
+    from .io import atomic_path, read_json, read_table
+
+    robots = {Path(path).stem: load_robot(path) for path in args.robots}  # by the study's name, the file's
+    details = [read_json(path, "trials") for path in args.details]
+    unknown = sorted({d["robot"] for d in details} - set(robots))
+    if unknown:
+        raise ValueError(f"--details of robots {unknown} without their files in --robots")
+    table = morphology.summary(read_table(args.sratio, ["robot", "strategy", "broken", "sratio", "mean_iterations"]),
+                               details, robots)
+    with atomic_path(args.out) as tmp:
+        table.to_csv(tmp, index=False, float_format="%.6g")
+    figures.morphology(table, args.figure)
+
+
 def cmd_realitygap(args) -> None:
     from .io import atomic_path
     from .realitygap import experiment, supplement_settings
@@ -367,6 +384,13 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="output CSV (results/scenarios/summary.csv)")
     p.add_argument("--figure", required=True, help="output PNG (a PDF is written beside it)")
     p.set_defaults(func=cmd_compare)
+    p = sub.add_parser("morphology", help="the morphology study's summary of the healthy robots, and its figure")
+    p.add_argument("--sratio", required=True, help="the morphology study's tables/sratio.csv")
+    p.add_argument("--details", nargs="+", required=True, help="the healthy robots' trials JSONs, per robot and strategy")
+    p.add_argument("--robots", nargs="+", required=True, help="their robot files")
+    p.add_argument("--out", required=True, help="output CSV (results/morphology/summary.csv)")
+    p.add_argument("--figure", required=True, help="output PNG (a PDF is written beside it)")
+    p.set_defaults(func=cmd_morphology)
     p = sub.add_parser("figure", help="one of the paper's figures")
     p.add_argument("name", choices=["fig07", "fig08", "fig09", "fig10", "fig10_budget", "fig11", "fig12", "convergence"])
     p.add_argument("--out", required=True, help="output PNG (a PDF is written beside it)")

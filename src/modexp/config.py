@@ -158,6 +158,9 @@ def check(config: dict) -> dict[str, Robot]:
         load_robot(robot_path(config, config["reality"]["robot"]))
     except RobotError as err:
         raise ConfigError(f"reality.robot {config['reality']['robot']!r}: {err}") from None
+    lo, hi = config["morphology"]["modules"]
+    if lo > hi:
+        raise ConfigError(f"morphology.modules: the least number of modules {lo} is above the most {hi}")
     rrt = config["rrt"]
     if rrt.get("k_extended") is not None and rrt["k_extended"] < rrt["k_max"]:
         raise ConfigError(f"rrt.k_extended: {rrt['k_extended']} is below rrt.k_max {rrt['k_max']}; runs go on"

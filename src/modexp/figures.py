@@ -28,10 +28,17 @@ def save(fig, png: str | Path) -> None:
     plt.close(fig)
 
 
+GALLERY_COLUMNS = 6  # robots per row of a gallery: the paper's four fit one row, a morphology study wraps
+
+
 def fig07_gallery(robots: dict, png) -> None:
     """The robots, as top-view schematics with their module indices."""
-    fig, axes = plt.subplots(1, len(robots), figsize=(3.0 * len(robots), 3.2), squeeze=False)
-    for ax, robot in zip(axes[0], robots.values()):
+    columns = min(len(robots), GALLERY_COLUMNS)
+    rows = -(-len(robots) // columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(3.0 * columns, 3.2 * rows), squeeze=False)
+    for ax in axes.flat[len(robots):]:
+        ax.set_axis_off()
+    for ax, robot in zip(axes.flat, robots.values()):
         schematic.draw(robot, ax)
     fig.suptitle("Robots (top view; thick edge: pivot; | - o: hinge axis along y, x, z)", fontsize=9)
     fig.tight_layout()
@@ -286,5 +293,40 @@ def comparison(table, png) -> None:
             ax.grid(axis="y", alpha=0.3)
         row[0].set_ylabel("% of sets with s-ratio 100 %")
     axes[0][0].legend(fontsize=7, loc="lower left")
+    fig.tight_layout()
+    save(fig, png)
+
+
+def morphology(table, png) -> None:
+    """The morphology study (docs/morphology.md): (a) per robot, each strategy's s-ratio, the
+    robots ordered by m's gain over r; (b) the hull of the task-based primitives' end points
+    against the predefined ones', per robot."""
+    wide = table.pivot(index="robot", columns="strategy")
+    order = (wide["sratio"]["m"] - wide["sratio"]["r"]).sort_values(kind="stable").index
+    fig, (left, right) = plt.subplots(1, 2, figsize=(max(8.0, 0.32 * len(order) + 5.0), 4.2),
+                                      gridspec_kw={"width_ratios": [max(1.5, len(order) / 12), 1]})
+    x = np.arange(len(order))
+    left.vlines(x, wide["sratio"].loc[order].min(axis=1), wide["sratio"].loc[order].max(axis=1), color="0.7", lw=1)
+    for strategy in (s for s in STRATEGIES if s in wide["sratio"]):
+        left.plot(x, wide["sratio"][strategy].loc[order], "o", ms=5, color=COLOURS[strategy], label=LABELS[strategy])
+    left.set_xticks(x, order, rotation=60, ha="right", fontsize=7)
+    left.set_ylim(-3, 103)
+    left.set_ylabel("s-ratio, healthy robot [%]")
+    left.set_title("(a) s-ratio per robot (ordered by m minus r)", fontsize=9)
+    left.grid(axis="y", alpha=0.3)
+    left.legend(fontsize=7, loc="lower right")
+    hull = wide["hull"]
+    top = float(np.nanmax(hull[["r", "m"]].to_numpy())) * 1.08 or 1.0
+    right.plot([0, top], [0, top], "k--", lw=0.8)
+    right.plot(hull["r"], hull["m"], "o", ms=5, color=COLOURS["m"])
+    for robot, (r, m) in hull[["r", "m"]].iterrows():
+        right.annotate(robot, (r, m), fontsize=6, xytext=(3, 2), textcoords="offset points")
+    right.set_xlim(0, top)
+    right.set_ylim(0, top)
+    right.set_aspect("equal")
+    right.set_xlabel("predefined (r): hull of the end points [size$^2$]")
+    right.set_ylabel("task-based (m): hull [size$^2$]")
+    right.set_title("(b) the primitives' reach (dashed: equal)", fontsize=9)
+    right.grid(alpha=0.3)
     fig.tight_layout()
     save(fig, png)

@@ -21,6 +21,7 @@ from pathlib import Path
 
 from .config import (ConfigError, KIND, check, follow_robots, merge, resolve_robot_dirs, robot_path, schema_problem,
                      study_robots)
+from .morphology import FOLDER
 
 PLAIN = "results/"
 SCENARIO_ROOT = "results/scenarios/"
@@ -91,9 +92,6 @@ def scenario_configs(config: dict, root: Path, overlays_given: dict) -> dict[str
     """Each study's config by its root: the plain study's (results/), then each scenario's,
     its overlay merged on the plain one and checked as the plain one is; an error names the
     scenario and the key."""
-    from snakemake.utils import validate
-
-    schema = Path(root) / "workflow/schemas/config.schema.yaml"
     studies = {PLAIN: config}
     for name, overlay in (config.get("scenarios") or {}).items():
         where = f"scenarios.{name}"
@@ -103,23 +101,54 @@ def scenario_configs(config: dict, root: Path, overlays_given: dict) -> dict[str
             raise ConfigError(f"{where}: an overlay is a mapping of config sections, not {type(overlay).__name__}")
         if "scenarios" in overlay:
             raise ConfigError(f"{where}.scenarios: a scenario cannot hold scenarios")
-        merged = merge(config, overlay)
-        merged["scenarios"] = {}
-        if "robot_dir" in overlay:
-            merged["robot_dir"] = overlay["robot_dir"]
-        problem = schema_problem(merged, schema)
-        if problem:
-            raise ConfigError(f"{where}: {problem}")
-        validate(merged, str(schema))
-        try:
-            follow_robots(merged, merge(overlays_given, overlay))
-            if "robot_dir" in overlay:
-                resolve_robot_dirs(merged, root)
-            check(merged)
-        except ConfigError as err:
-            raise ConfigError(f"{where}: {err}") from None
-        studies[f"{SCENARIO_ROOT}{name}/"] = merged
+        studies[f"{SCENARIO_ROOT}{name}/"] = overlaid(config, overlay, root, overlays_given, where)
     return studies
+
+
+def overlaid(config: dict, overlay: dict, root: Path, overlays_given: dict, where: str) -> dict:
+    """The plain study's config with `overlay` merged, checked as the plain one is; an error
+    names `where` and the key."""
+    from snakemake.utils import validate
+
+    schema = Path(root) / "workflow/schemas/config.schema.yaml"
+    merged = merge(config, overlay)
+    merged["scenarios"] = {}
+    if "robot_dir" in overlay:
+        merged["robot_dir"] = overlay["robot_dir"]
+    problem = schema_problem(merged, schema)
+    if problem:
+        raise ConfigError(f"{where}: {problem}")
+    validate(merged, str(schema))
+    try:
+        follow_robots(merged, merge(overlays_given, overlay))
+        if "robot_dir" in overlay:
+            resolve_robot_dirs(merged, root)
+        check(merged)
+    except ConfigError as err:
+        raise ConfigError(f"{where}: {err}") from None
+    return merged
+
+
+MORPHOLOGY = "results/morphology/"
+
+
+def morphology_config(config: dict, root: Path, overlays_given: dict, generated: list[str]) -> dict:
+    """The morphology study (config `morphology`, docs/morphology.md): the generated robots
+    (in results/morphology/robots, searched first) and `morphology.beside`, healthy, with r
+    and m; the failure levels and strategies are the overlays' where they set them."""
+    beside = config["morphology"]["beside"]
+    clash = sorted(set(beside) & set(generated))
+    if clash:
+        raise ConfigError(f"morphology.beside: {clash} are names of generated robots (rand01, ...); rename yours")
+    overlay = {"robots": generated + beside, "gallery": [],
+               "robot_dir": [str(Path(FOLDER).absolute()), *config["robot_dir"]]}
+    if "strategies" not in overlays_given:
+        overlay["strategies"] = [s for s in config["strategies"] if s != "a"]  # a on a healthy robot is r re-learned
+    elif not {"r", "m"} <= set(config["strategies"]):
+        raise ConfigError(f"strategies: {config['strategies']}: the morphology study compares r and m; name both")
+    if "levels" not in overlays_given.get("failures", {}):
+        overlay["failures"] = {"levels": [0], "sample": None}
+    return overlaid(config, overlay, root, overlays_given, "morphology")
 
 
 PATHS = {

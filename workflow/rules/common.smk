@@ -1,4 +1,4 @@
-# Config validation, the studies (the plain one and its scenarios) and the helpers the rules share.
+# Config validation, the studies (the plain one, its scenarios and the morphology study) and the helpers the rules share.
 import functools
 import json
 import sys
@@ -8,7 +8,7 @@ from snakemake.utils import validate
 from modexp.config import (SCHEMA, ConfigError, check, follow_robots, resolve_robot_dirs, robot_path, schema_problem,
                            study_robots, study_sets, typed)
 from modexp.provenance import code_hash
-from modexp import study
+from modexp import morphology, study
 
 PACKAGE = os.path.join(workflow.basedir, "src", "modexp")  # the checkout's package: what the rules run and hash
 # --config reads nested values as text ('rrt={"k_max": 9}' gives "9"): each is read as YAML,
@@ -19,12 +19,17 @@ for key, value in workflow.config_settings.config.items():
 if problem := schema_problem(config, os.path.join(workflow.basedir, SCHEMA)):
     raise WorkflowError(f"config: {problem}")
 validate(config, os.path.join(workflow.basedir, SCHEMA))  # fills in the defaults
+GIVEN = workflow.config_settings.overwrite_config  # what the --configfile overlays and --config set, merged
 try:
-    # what the --configfile overlays and --config set, merged, beside config/config.yaml
-    follow_robots(config, workflow.config_settings.overwrite_config)
+    follow_robots(config, GIVEN)
     resolve_robot_dirs(config, workflow.basedir)  # the user's robot_dir relative to the working directory
     ROBOTS = check(config)
-    STUDIES = study.Studies(study.scenario_configs(config, workflow.basedir, workflow.config_settings.overwrite_config),
+    # The morphology study's robot files, written here (when Snakemake reads the workflow, a few
+    # ms) so that every study's stage keys can read their bytes; a file is rewritten only when
+    # its bytes change, so nothing reruns unless the `morphology` settings or the generator do.
+    GENERATED = morphology.write(config["morphology"])
+    STUDIES = study.Studies({**study.scenario_configs(config, workflow.basedir, GIVEN),
+                             study.MORPHOLOGY: study.morphology_config(config, workflow.basedir, GIVEN, GENERATED)},
                             {stage.command: code_hash(stage.command, package=PACKAGE) for stage in study.STAGES.values()})
 except ConfigError as err:
     raise WorkflowError(f"config: {err}")
@@ -40,7 +45,7 @@ shell.prefix(f'set -euo pipefail; export PATH="{os.path.dirname(sys.executable)}
 STUDY = config["robots"]
 MODELLED = study_robots(config)
 SOFTWARE = study.software(config)
-ROOT = "results/|results/scenarios/[A-Za-z0-9_-]+/"
+ROOT = "results/|results/scenarios/[A-Za-z0-9_-]+/|results/morphology/"
 
 
 def of(wildcards):

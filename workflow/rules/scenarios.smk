@@ -1,7 +1,7 @@
 # Scenarios (config `scenarios`, docs/scenarios.md): each scenario's study up to its tables and
 # figures under results/scenarios/{name}/, every stage output shared with the studies whose
 # inputs to it are equal (study.Studies), then every scenario's summary side by side.
-SCENARIOS = [root for root in STUDIES.configs if root != study.PLAIN]
+SCENARIOS = [root for root in STUDIES.configs if root.startswith(study.SCENARIO_ROOT)]
 SCENARIO_NAMES = [root[len(study.SCENARIO_ROOT):-1] for root in SCENARIOS]
 
 

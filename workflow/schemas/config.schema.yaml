@@ -43,6 +43,36 @@ properties:
     default: {}
     description: "named variants of the study, each a config overlay (docs/scenarios.md): target `scenarios` runs each under results/scenarios/{name}/, sharing every stage output whose inputs are equal"
     additionalProperties: {}
+  morphology:
+    description: "random module trees (target morphology, docs/morphology.md): each is run healthy with strategies r and m beside the robots of `beside`, under results/morphology/"
+    type: object
+    additionalProperties: false
+    properties:
+      count: {type: integer, minimum: 1, default: 20, description: "random robots, named rand01, rand02, ...; robot k is drawn from (seed, k), so another count keeps the first robots"}
+      modules:
+        description: "[least, most] modules of a random robot, drawn uniformly"
+        type: array
+        items: {type: integer, minimum: 2}
+        minItems: 2
+        maxItems: 2
+        default: [5, 14]
+      seed: {type: integer, minimum: 0, default: 2015, description: "the generator's seed: another seed draws other robots (the study's own seed still seeds learning and planning)"}
+      pitch_share: {type: number, minimum: 0, maximum: 1, default: 0.5, description: "probability that a module's hinge pitches (axis across the module, bends up and down in a chain); else it yaws"}
+      branching: {type: number, minimum: 0, maximum: 1, default: 0.5, description: "probability that a new module joins any earlier module rather than the one added last: 0 grows chains (snakes), 1 bushy trees"}
+      faces:
+        description: "the faces a new module may join its parent on (the back face only on the pivot); front, back, left and right alone keep every module on the floor's layer"
+        type: array
+        items: {enum: [front, back, left, right, top, bottom]}
+        minItems: 1
+        uniqueItems: true
+        default: [front, back, left, right, top, bottom]
+      beside:
+        description: "robots run beside the random ones, built-in or in robot_dir (the paper's unusual robots, Dog and S-bot, by default)"
+        type: array
+        items: {$ref: "#/definitions/name"}
+        uniqueItems: true
+        default: [dog, sbot]
+    default: {}
   module:
     description: "the modules: one-hinge cubes of two halves"
     type: object

@@ -1,0 +1,152 @@
+"""Random module trees (config `morphology`), for a study of unusual robots (docs/morphology.md).
+
+Each robot grows one module at a time from its pivot: the new module joins the module added
+last (a chain) or, with probability `branching`, any earlier one (a branch), on one of the
+`faces` drawn at random, with a pitch hinge at probability `pitch_share`, else yaw. A draw
+the robot loader refuses (two modules on one face, a back face that joins a parent,
+overlapping modules) or that touches a module it is not joined to is drawn again. Robot k
+draws from its own generator, seeded by (seed, k): another `count` keeps the first robots.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .config import ConfigError
+from .robot import RobotError, parse_robot
+
+FOLDER = "results/morphology/robots"  # relative to the working directory, as results/ is
+PREFIX = "rand"
+TRIES = 200  # draws of one module before the robot starts again
+
+
+def names(settings: dict) -> list[str]:
+    """The generated robots' names, rand01, rand02, ... (as many digits as the count needs)."""
+    width = max(2, len(str(settings["count"])))
+    return [f"{PREFIX}{k:0{width}d}" for k in range(1, settings["count"] + 1)]
+
+
+def _touching(robot) -> tuple[int, int] | None:
+    """Two modules in neighbouring lattice cells that are not joined: at rest they are one
+    module gap apart, the gap meant for joined halves, and touch at the slightest move."""
+    cells = {index: pos for index, (pos, _) in robot.frames().items()}
+    joined = {frozenset((mod.index, mod.parent)) for mod in robot.modules if mod.parent is not None}
+    for a in cells:
+        for b in cells:
+            if a < b and frozenset((a, b)) not in joined and np.abs(cells[a] - cells[b]).sum() < 1.5:
+                return a, b
+    return None
+
+
+def _draw(rng: np.random.Generator, settings: dict) -> list[dict] | None:
+    """One robot's modules, or None when a module found no place in TRIES draws."""
+    lo, hi = settings["modules"]
+    hinge = lambda: "pitch" if rng.random() < settings["pitch_share"] else "yaw"  # noqa: E731
+    modules = [{"index": 0, "hinge": hinge()}]
+    for index in range(1, int(rng.integers(lo, hi + 1))):
+        for _ in range(TRIES):
+            parent = int(rng.integers(index)) if rng.random() < settings["branching"] else index - 1
+            face = settings["faces"][int(rng.integers(len(settings["faces"])))]
+            candidate = modules + [{"index": index, "parent": parent, "face": face, "hinge": hinge()}]
+            try:
+                robot = parse_robot({"name": "draw", "modules": candidate})  # the loader's own checks
+            except RobotError:
+                continue
+            if _touching(robot) is None:
+                modules = candidate
+                break
+        else:
+            return None
+    return modules
+
+
+def robot_text(name: str, modules: list[dict], where: str) -> str:
+    """A robot file in the format of config/robots (docs/robots.md)."""
+    lines = [f"name: {name}", f"description: a random module tree ({where}, modexp.morphology)", "modules:"]
+    for mod in modules:
+        fields = [f"index: {mod['index']}"]
+        if "parent" in mod:
+            fields += [f"parent: {mod['parent']}", f"face: {mod['face']}"]
+        fields.append(f"hinge: {mod['hinge']}")
+        lines.append("  - {" + ", ".join(fields) + "}")
+    return "\n".join(lines) + "\n"
+
+
+def generate(settings: dict) -> dict[str, str]:
+    """Each generated robot's file text by its name: the same settings, the same bytes."""
+    lo, hi = settings["modules"]
+    robots = {}
+    for k, name in enumerate(names(settings), start=1):
+        rng = np.random.default_rng([settings["seed"], k])
+        for _ in range(TRIES):
+            modules = _draw(rng, settings)
+            if modules is not None:
+                break
+        else:
+            raise ConfigError(f"morphology: no robot {name} of {lo}-{hi} modules on faces {settings['faces']}"
+                                  f" in {TRIES} draws; allow more faces or more branching")
+        robots[name] = robot_text(name, modules, f"seed {settings['seed']}, robot {k}")
+    return robots
+
+
+def write(settings: dict, folder: str | Path = FOLDER) -> list[str]:
+    """Write the generated robots into `folder`, each file only where its bytes change (so
+    nothing that reads it reruns), and remove generated robots of an earlier, larger count."""
+    from .io import write_text
+
+    folder = Path(folder)
+    robots = generate(settings)
+    for name, text in robots.items():
+        path = folder / f"{name}.yaml"
+        if not path.is_file() or path.read_text() != text:
+            write_text(path, text)
+    for stale in folder.glob(f"{PREFIX}*.yaml"):
+        if stale.stem not in robots and stale.stem[len(PREFIX):].isdigit():
+            stale.unlink()
+    return list(robots)
+
+
+def shape(robot) -> dict:
+    """What tells shapes apart in the summary: modules, pitch hinges, branch points (modules
+    with two or more children) and depth (the longest chain from the pivot)."""
+    depth = {robot.pivot: 0}
+    frames = robot.frames()  # every module, parents before children
+    for index in frames:
+        parent = robot.modules[index].parent
+        if parent is not None:
+            depth[index] = depth[parent] + 1
+    return {"modules": robot.m, "pitch": sum(mod.hinge == "pitch" for mod in robot.modules),
+            "branch_points": sum(len(robot.children(mod.index)) > 1 for mod in robot.modules),
+            "depth": max(depth.values())}
+
+
+def summary(table, details: list[dict], robots: dict) -> "pd.DataFrame":
+    """One row per healthy robot and strategy, in the order of `details` (the evaluation's JSONs
+    of the healthy robots): its s-ratio and mean iterations (sratio.csv's `table`), the median
+    speed of its primitives, the hull area of their end points, each predefined primitive's
+    D - d (strategies r and a) and the robot's shape."""
+    import pandas as pd
+
+    from .cost import end_point_hull
+    from .sratio import speeds
+
+    speed = speeds(details)
+    rows = []
+    for d in details:
+        robot, strategy = d["robot"], d["strategy"]
+        runs = table[(table.robot == robot) & (table.strategy == strategy) & (table.broken == "none")]
+        if len(runs) != 1:
+            raise ValueError(f"sratio.csv has {len(runs)} rows of {robot}, strategy {strategy}, healthy (not 1)")
+        mine = speed[(speed.robot == robot) & (speed.strategy == strategy)]
+        row = {"robot": robot, "modules": robots[robot].m, "strategy": strategy, "sratio": runs.sratio.iloc[0],
+               "mean_iterations": runs.mean_iterations.iloc[0], "median_speed": mine.speed.median(),
+               "hull": end_point_hull(d["primitives"])}
+        if strategy != "m":
+            row.update({f"dd_{p['name']}": np.nan if p["cost"] is None else p["cost"]  # null: infeasible
+                        for p in d["primitives"]})
+        rows.append({**row, **{k: v for k, v in shape(robots[robot]).items() if k != "modules"}})
+    out = pd.DataFrame(rows)
+    shapes = ["pitch", "branch_points", "depth"]
+    return out[[c for c in out.columns if c not in shapes] + shapes]
