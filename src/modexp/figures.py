@@ -307,14 +307,16 @@ def morphology(table, png) -> None:
                                       gridspec_kw={"width_ratios": [max(1.5, len(order) / 12), 1]})
     x = np.arange(len(order))
     left.vlines(x, wide["sratio"].loc[order].min(axis=1), wide["sratio"].loc[order].max(axis=1), color="0.7", lw=1)
-    for strategy in (s for s in STRATEGIES if s in wide["sratio"]):
-        left.plot(x, wide["sratio"][strategy].loc[order], "o", ms=5, color=COLOURS[strategy], label=LABELS[strategy])
+    shown = [s for s in STRATEGIES if s in wide["sratio"]]
+    for k, strategy in enumerate(shown):  # side by side, so equal s-ratios stay visible
+        left.plot(x + 0.15 * (k - (len(shown) - 1) / 2), wide["sratio"][strategy].loc[order], "o", ms=5,
+                  color=COLOURS[strategy], label=LABELS[strategy])
     left.set_xticks(x, order, rotation=60, ha="right", fontsize=7)
     left.set_ylim(-3, 103)
     left.set_ylabel("s-ratio, healthy robot [%]")
     left.set_title("(a) s-ratio per robot (ordered by m minus r)", fontsize=9)
     left.grid(axis="y", alpha=0.3)
-    left.legend(fontsize=7, loc="lower right")
+    left.legend(fontsize=7, loc="best")
     hull = wide["hull"]
     top = float(np.nanmax(hull[["r", "m"]].to_numpy())) * 1.08 or 1.0
     right.plot([0, top], [0, top], "k--", lw=0.8)
@@ -324,8 +326,8 @@ def morphology(table, png) -> None:
     right.set_xlim(0, top)
     right.set_ylim(0, top)
     right.set_aspect("equal")
-    right.set_xlabel("predefined (r): hull of the end points [size$^2$]")
-    right.set_ylabel("task-based (m): hull [size$^2$]")
+    right.set_xlabel("predefined (r): end points' hull [size$^2$]", fontsize=9)
+    right.set_ylabel("task-based (m): end points' hull [size$^2$]", fontsize=9)
     right.set_title("(b) the primitives' reach (dashed: equal)", fontsize=9)
     right.grid(alpha=0.3)
     fig.tight_layout()
