@@ -188,3 +188,9 @@ def study_figures(root):
             + ([f"{root}figures/convergence.png"] if compared else [])
             + [f"{root}figures/fig08_{robot}_{broken}.png" for robot, broken in examples(root) if compared]
             + ([f"{root}figures/fig11.png"] if fig11_rows(root) and compared else []))
+
+
+def healthy_details(wildcards):
+    """The evaluation's JSONs of the morphology study's healthy robots, per robot and strategy."""
+    return [details_of(STUDIES.path(wildcards.root, "evaluate", robot, "none", strategy))
+            for robot in of(wildcards)["robots"] for strategy in strategies(wildcards.root)]

@@ -4,12 +4,6 @@
 # what equals another study's stage is shared), then summarised and drawn.
 
 
-def healthy_details(wildcards):
-    """The evaluation's JSONs of the morphology study's healthy robots, per robot and strategy."""
-    return [details_of(STUDIES.path(wildcards.root, "evaluate", robot, "none", strategy))
-            for robot in of(wildcards)["robots"] for strategy in strategies(wildcards.root)]
-
-
 rule morphology_summary:
     input:
         sratio="{root}tables/sratio.csv",
