@@ -5,7 +5,8 @@
 
 Per robot, level and strategy: the share of failure sets at s-ratio 100 % with its 95 % Wilson
 interval over the sets, at K_max and at k_extended; the budget k at which a share first reaches
-70 % (the paper's "more than 70 %" for the Lizard's m); and, where trials.csv is there, what
+70 % (the paper's "more than 70 %" for the Lizard's m); per-run success and the paired
+differences between strategies (rates.csv, paired.csv); and, where trials.csv is there, what
 the runs past K_max cost in simulations.
 """
 
@@ -55,6 +56,33 @@ def pooled(budget: pd.DataFrame, robot: str, levels, k_max: int) -> str:
     return "\n".join(lines)
 
 
+def paired(rates: pd.DataFrame, differences: pd.DataFrame, measure: str = "success") -> str:
+    """Per robot and level: each strategy's mean over sets of `measure` with its interval over
+    the sets, and the paired differences over the same sets with their intervals and sign tests."""
+    unit = "per-run success [%]" if measure == "success" else "mean speed [module sizes per primitive]"
+    rows = [f"| robot | levels | {unit}, r / a / m [95 % interval over sets] | a - m | a - r | m - r |",
+            "| --- | --- | --- | --- | --- | --- |"]
+    rates, differences = rates[rates.measure == measure], differences[differences.measure == measure]
+    digits = 1 if measure == "success" else 2
+    for (robot, levels), sub in rates.groupby(["robot", "levels"], sort=False):
+        cells = []
+        for r in sub.itertuples():
+            interval = f" [{r.low:.{digits}f}-{r.high:.{digits}f}]" if pd.notna(r.low) else ""
+            cells.append(f"{r.mean:.{digits}f}{interval}")
+        row = [robot, levels, " / ".join(cells)]
+        for pair in ("a - m", "a - r", "m - r"):
+            d = differences[(differences.robot == robot) & (differences.levels == levels) & (differences.pair == pair)]
+            if d.empty:
+                row.append("-")
+                continue
+            d = d.iloc[0]
+            interval = f" [{d.low:+.{digits}f}, {d.high:+.{digits}f}]" if pd.notna(d.low) else ""
+            test = f", p = {d.p:.2g}" if pd.notna(d.p) else ""
+            row.append(f"{d.difference:+.{digits}f}{interval}, {d.wins}/{d.losses}/{d.ties}{test}")
+        rows.append("| " + " | ".join(row) + " |")
+    return "\n".join(rows)
+
+
 def cost(trials: pd.DataFrame) -> str:
     base, extra = trials.simulations.sum(), trials.extension_simulations.sum()
     missed = (~trials.success).sum()
@@ -78,6 +106,13 @@ def main(argv=None) -> int:
     for robot in sorted(budget.robot.unique()):
         levels = sorted(level for level in budget[budget.robot == robot].level.unique() if level > 0)
         print(pooled(budget, robot, levels, args.k_max))
+    if (args.tables / "paired.csv").exists():
+        print()
+        rates = pd.read_csv(args.tables / "rates.csv", dtype={"levels": str})
+        differences = pd.read_csv(args.tables / "paired.csv", dtype={"levels": str})
+        for measure in ("success", "speed"):
+            print()
+            print(paired(rates, differences, measure))
     if (args.tables / "trials.csv").exists():
         trials = pd.read_csv(args.tables / "trials.csv")
         print(cost(trials))

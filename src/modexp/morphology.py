@@ -123,30 +123,25 @@ def shape(robot) -> dict:
 
 
 def summary(table, details: list[dict], robots: dict) -> "pd.DataFrame":
-    """One row per healthy robot and strategy, in the order of `details` (the evaluation's JSONs
-    of the healthy robots): its s-ratio and mean iterations (sratio.csv's `table`), the median
-    speed of its primitives, the hull area of their end points, each predefined primitive's
-    D - d (strategies r and a) and the robot's shape."""
+    """One row per healthy robot and strategy, robots in the order of `robots` (name: Robot):
+    its s-ratio and mean iterations (sratio.csv's `table`), the median speed of its primitives,
+    the hull area of their end points as executed (`details`, the evaluation's JSONs), each
+    predefined primitive's D - d (strategies r and a; empty: infeasible) and the robot's shape."""
     import pandas as pd
 
-    from .cost import end_point_hull
+    from .evidence import _in_order, hulls
     from .sratio import speeds
 
-    speed = speeds(details)
-    rows = []
-    for d in details:
-        robot, strategy = d["robot"], d["strategy"]
-        runs = table[(table.robot == robot) & (table.strategy == strategy) & (table.broken == "none")]
-        if len(runs) != 1:
-            raise ValueError(f"sratio.csv has {len(runs)} rows of {robot}, strategy {strategy}, healthy (not 1)")
-        mine = speed[(speed.robot == robot) & (speed.strategy == strategy)]
-        row = {"robot": robot, "modules": robots[robot].m, "strategy": strategy, "sratio": runs.sratio.iloc[0],
-               "mean_iterations": runs.mean_iterations.iloc[0], "median_speed": mine.speed.median(),
-               "hull": end_point_hull(d["primitives"])}
-        if strategy != "m":
-            row.update({f"dd_{p['name']}": np.nan if p["cost"] is None else p["cost"]  # null: infeasible
-                        for p in d["primitives"]})
-        rows.append({**row, **{k: v for k, v in shape(robots[robot]).items() if k != "modules"}})
-    out = pd.DataFrame(rows)
-    shapes = ["pitch", "branch_points", "depth"]
-    return out[[c for c in out.columns if c not in shapes] + shapes]
+    keys = ["robot", "strategy"]
+    healthy = [d for d in details if d["broken"] == "none"]
+    out = hulls(healthy, table).merge(table[keys + ["broken", "mean_iterations"]], on=keys + ["broken"])
+    out = out.join(speeds(healthy).groupby(keys)["speed"].median().rename("median_speed"), on=keys)
+    progress = pd.DataFrame([{"robot": d["robot"], "strategy": d["strategy"],
+                              **{f"dd_{p['name']}": np.nan if p["cost"] is None else p["cost"] for p in d["primitives"]}}
+                             for d in healthy if d["strategy"] != "m"])
+    out = out.merge(progress, on=keys, how="left")
+    shapes = pd.DataFrame([{"robot": name, **shape(robot)} for name, robot in robots.items()])
+    out = out.merge(shapes, on="robot").assign(order=lambda frame: frame.robot.map(list(robots).index))
+    out = _in_order(out, ["order", "strategy"])
+    first = ["robot", "modules", "strategy", "sratio", "mean_iterations", "median_speed", "hull"]
+    return out[first + list(progress.columns[2:]) + ["pitch", "branch_points", "depth"]]
