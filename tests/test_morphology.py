@@ -39,7 +39,7 @@ def test_every_robot_passes_the_loader_and_no_two_modules_touch_at_rest(tmp_path
     robots = written(tmp_path)
     config = load_config("smoke.yaml")
     for name, robot in robots.items():
-        assert 5 <= robot.m <= 14 and morphology._touching(robot) is None
+        assert 5 <= robot.m <= 14 and morphology.touching(robot) is None
         model = compile_model(model_xml(robot, config))
         data = mujoco.MjData(model)
         mujoco.mj_forward(model, data)

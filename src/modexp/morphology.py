@@ -28,7 +28,7 @@ def names(settings: dict) -> list[str]:
     return [f"{PREFIX}{k:0{width}d}" for k in range(1, settings["count"] + 1)]
 
 
-def _touching(robot) -> tuple[int, int] | None:
+def touching(robot) -> tuple[int, int] | None:
     """Two modules in neighbouring lattice cells that are not joined: at rest they are one
     module gap apart, the gap meant for joined halves, and touch at the slightest move."""
     cells = {index: pos for index, (pos, _) in robot.frames().items()}
@@ -54,7 +54,7 @@ def _draw(rng: np.random.Generator, settings: dict) -> list[dict] | None:
                 robot = parse_robot({"name": "draw", "modules": candidate})  # the loader's own checks
             except RobotError:
                 continue
-            if _touching(robot) is None:
+            if touching(robot) is None:
                 modules = candidate
                 break
         else:

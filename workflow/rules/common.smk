@@ -1,4 +1,4 @@
-# Config validation, the studies (the plain one, its scenarios and the morphology study) and the helpers the rules share.
+# Config validation, the studies (the plain one, its scenarios, the morphology study) and the rules' helpers.
 import functools
 import json
 import sys
