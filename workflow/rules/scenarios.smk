@@ -2,7 +2,7 @@
 # figures under results/scenarios/{name}/, every stage output shared with the studies whose
 # inputs to it are equal (study.Studies), then every scenario's summary side by side and their
 # paired comparisons on the same failure sets.
-SCENARIOS = [root for root in STUDIES.configs if root != study.PLAIN]
+SCENARIOS = [root for root in STUDIES.configs if root.startswith(study.SCENARIO_ROOT)]
 SCENARIO_NAMES = [root[len(study.SCENARIO_ROOT):-1] for root in SCENARIOS]
 
 
