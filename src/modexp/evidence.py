@@ -152,7 +152,7 @@ def survival(trials: pd.DataFrame, k_max: int, k_extended: int, step: int = SURV
         for k, v, lo, hi in zip(grid, value, low, high):
             rows.append({"robot": robot, "level": level, "strategy": strategy, "k": int(k), "runs": len(group),
                          "percent": 100.0 * v, "low": 100.0 * lo, "high": 100.0 * hi})
-    return _in_order(pd.DataFrame(rows), ["robot", "level", "strategy", "k"])
+    return in_order(pd.DataFrame(rows), ["robot", "level", "strategy", "k"])
 
 
 def hulls(details: list[dict], table: pd.DataFrame) -> pd.DataFrame:
@@ -162,7 +162,7 @@ def hulls(details: list[dict], table: pd.DataFrame) -> pd.DataFrame:
              "strategy": d["strategy"], "hull": end_point_hull(d["primitives"])} for d in details]
     out = pd.DataFrame(rows, columns=["robot", "level", "broken", "strategy", "hull"])
     out = out.merge(table[["robot", "level", "broken", "strategy", "sratio"]], on=["robot", "level", "broken", "strategy"])
-    return _in_order(out, ["robot", "level", "broken", "strategy"])
+    return in_order(out, ["robot", "level", "broken", "strategy"])
 
 
 def hull_correlation(hull: pd.DataFrame) -> pd.DataFrame:
@@ -171,10 +171,10 @@ def hull_correlation(hull: pd.DataFrame) -> pd.DataFrame:
     for (robot, strategy), group in hull.groupby(["robot", "strategy"], sort=True):
         rho, p = spearmanr(group["hull"], group["sratio"]) if group["sratio"].nunique() > 1 else (np.nan, np.nan)
         rows.append({"robot": robot, "strategy": strategy, "sets": len(group), "spearman": float(rho), "p": float(p)})
-    return _in_order(pd.DataFrame(rows, columns=["robot", "strategy", "sets", "spearman", "p"]), ["robot", "strategy"])
+    return in_order(pd.DataFrame(rows, columns=["robot", "strategy", "sets", "spearman", "p"]), ["robot", "strategy"])
 
 
-def _in_order(frame: pd.DataFrame, keys: list) -> pd.DataFrame:
+def in_order(frame: pd.DataFrame, keys: list) -> pd.DataFrame:
     """Rows sorted by `keys`, strategies in the paper's order (r, a, m)."""
     if frame.empty:
         return frame

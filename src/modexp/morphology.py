@@ -129,7 +129,7 @@ def summary(table, details: list[dict], robots: dict) -> "pd.DataFrame":
     predefined primitive's D - d (strategies r and a; empty: infeasible) and the robot's shape."""
     import pandas as pd
 
-    from .evidence import _in_order, hulls
+    from .evidence import in_order, hulls
     from .sratio import speeds
 
     keys = ["robot", "strategy"]
@@ -142,6 +142,6 @@ def summary(table, details: list[dict], robots: dict) -> "pd.DataFrame":
     out = out.merge(progress, on=keys, how="left")
     shapes = pd.DataFrame([{"robot": name, **shape(robot)} for name, robot in robots.items()])
     out = out.merge(shapes, on="robot").assign(order=lambda frame: frame.robot.map(list(robots).index))
-    out = _in_order(out, ["order", "strategy"])
+    out = in_order(out, ["order", "strategy"])
     first = ["robot", "modules", "strategy", "sratio", "mean_iterations", "median_speed", "hull"]
     return out[first + list(progress.columns[2:]) + ["pitch", "branch_points", "depth"]]
