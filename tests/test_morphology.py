@@ -5,6 +5,7 @@ import subprocess
 import sys
 
 import mujoco
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -132,13 +133,31 @@ def test_it_writes_the_summary_with_r_and_m_per_robot_a_figure_and_the_report(mo
     assert r[["dd_left", "dd_forward", "dd_right", "dd_back"]].notna().any(axis=1).all()
     assert m[["dd_left", "dd_forward", "dd_right", "dd_back"]].isna().all().all() and (summary.hull >= 0).all()
     assert set(summary.modules[summary.robot.str.startswith("rand")]) <= {4, 5, 6}
-    for name in ("morphology.png", "morphology.pdf", "gallery.png"):
+    for name in ("morphology.png", "morphology.pdf", "gallery.png", "paired.csv"):
         assert (results / name).stat().st_size > 0
     overlay = morphology_study / "m.yaml"
     report = snakemake(morphology_study, "morphology", "--report", "results/morphology/report.html", overlays=[overlay])
     assert report.returncode == 0, report.stderr[-3000:]
     html = (results / "report.html").read_text(errors="ignore")
     assert "morphology.png" in html and "gallery.png" in html and "Morphology" in html
+
+
+def test_paired_compares_m_with_r_robot_by_robot_and_pools_the_random_ones(morphology_study):
+    results = morphology_study / "results/morphology"
+    summary = pd.read_csv(results / "summary.csv").pivot(index="robot", columns="strategy", values="sratio")
+    paired = pd.read_csv(results / "paired.csv")
+    success = paired[paired.measure == "success"].set_index("robot")
+    assert list(success.index) == ["random", "rand01", "rand02", "rand03", "dog", "sbot"]
+    assert (success.pair == "m - r").all() and list(success.sets) == [3, 1, 1, 1, 1, 1]
+    alone = success.drop("random")
+    assert np.allclose(alone.difference, (summary.m - summary.r).loc[alone.index])
+    assert (alone.test == "Fisher's exact test over runs").all() and alone.share_wins.isna().all()
+    pooled = success.loc["random"]
+    gain = (summary.m - summary.r).loc[["rand01", "rand02", "rand03"]]
+    assert np.isclose(pooled.difference, gain.mean()) and pooled.wins == (gain > 0).sum()
+    assert np.isclose(pooled.share_wins, 100 * pooled.wins / 3) and pooled.share_low <= pooled.share_wins <= pooled.share_high
+    beats = ((alone.difference > 0) & (alone.p < 0.05)).loc[["rand01", "rand02", "rand03"]].sum()
+    assert pooled.beats == beats and pooled.test == "sign test over sets"
 
 
 def test_the_same_config_in_another_folder_gives_the_same_bytes_and_seed_8_other_robots(morphology_study, tmp_path):

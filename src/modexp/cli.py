@@ -239,10 +239,13 @@ def cmd_morphology(args) -> None:
     unknown = sorted({d["robot"] for d in details} - set(robots))
     if unknown:
         raise ValueError(f"--details of robots {unknown} without their files in --robots")
-    table = morphology.summary(read_table(args.sratio, ["robot", "strategy", "broken", "sratio", "mean_iterations"]),
-                               details, robots)
-    with atomic_path(args.out) as tmp:
-        table.to_csv(tmp, index=False, float_format="%.6g")
+    sratio = read_table(args.sratio, ["robot", "strategy", "level", "broken", "runs", "successes", "sratio",
+                                      "mean_iterations"])
+    table = morphology.summary(sratio, details, robots)
+    generated = [name for name in robots if morphology.is_generated(name)]
+    for frame, out in ((table, args.out), (morphology.paired(sratio, details, generated), args.paired)):
+        with atomic_path(out) as tmp:
+            frame.to_csv(tmp, index=False, float_format="%.6g")
     figures.morphology(table, args.figure)
 
 
@@ -407,6 +410,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--details", nargs="+", required=True, help="the healthy robots' trials JSONs, per robot and strategy")
     p.add_argument("--robots", nargs="+", required=True, help="their robot files")
     p.add_argument("--out", required=True, help="output CSV (results/morphology/summary.csv)")
+    p.add_argument("--paired", required=True, help="output CSV of m against r (results/morphology/paired.csv)")
     p.add_argument("--figure", required=True, help="output PNG (a PDF is written beside it)")
     p.set_defaults(func=cmd_morphology)
     p = sub.add_parser("figure", help="one of the paper's figures")

@@ -28,6 +28,11 @@ def names(settings: dict) -> list[str]:
     return [f"{PREFIX}{k:0{width}d}" for k in range(1, settings["count"] + 1)]
 
 
+def is_generated(name: str) -> bool:
+    """A generated robot's name (rand01, ...), as opposed to a robot run beside them."""
+    return name.startswith(PREFIX) and name[len(PREFIX):].isdigit()
+
+
 def touching(robot) -> tuple[int, int] | None:
     """Two modules in neighbouring lattice cells that are not joined: at rest they are one
     module gap apart, the gap meant for joined halves, and touch at the slightest move."""
@@ -103,7 +108,7 @@ def write(settings: dict, folder: str | Path = FOLDER) -> list[str]:
         if not path.is_file() or path.read_text() != text:
             write_text(path, text)
     for stale in folder.glob(f"{PREFIX}*.yaml"):
-        if stale.stem not in robots and stale.stem[len(PREFIX):].isdigit():
+        if stale.stem not in robots and is_generated(stale.stem):
             stale.unlink()
     return list(robots)
 
@@ -145,3 +150,36 @@ def summary(table, details: list[dict], robots: dict) -> "pd.DataFrame":
     out = in_order(out, ["order", "strategy"])
     first = ["robot", "modules", "strategy", "sratio", "mean_iterations", "median_speed", "hull"]
     return out[first + list(progress.columns[2:]) + ["pitch", "branch_points", "depth"]]
+
+
+RANDOM = "random"  # the label of the generated robots pooled in paired.csv
+SHARE = ["share_wins", "share_low", "share_high", "beats", "beaten"]  # of the pooled row
+
+
+def paired(table, details: list[dict], generated: list[str]) -> "pd.DataFrame":
+    """m against r robot by robot (evidence.paired with each robot as one 'set'): the generated
+    robots pooled (mean of m - r with a bootstrap interval over robots, the robots m wins,
+    loses and ties, a sign test), then every robot alone (Fisher's exact test over its runs).
+    The pooled row also holds the share of robots m wins with its Wilson interval, and the
+    robots it wins and loses by Fisher's test at p < 0.05: a robot m 'beats' r on."""
+    import pandas as pd
+
+    from .evidence import CONFIDENCE, paired as paired_sets, per_set
+    from .sratio import speeds, wilson
+
+    healthy = table[table.broken == "none"]
+    sets = per_set(healthy, speeds([d for d in details if d["broken"] == "none"]))
+    sets = sets.assign(broken=sets.robot)  # a robot is a 'set' of the comparison
+    pooled = sets[sets.robot.isin(generated)].assign(robot=RANDOM)
+    out = paired_sets(pd.concat([pooled, sets], ignore_index=True), pairs=[("m", "r")])
+    out[SHARE] = np.nan
+    row = (out.robot == RANDOM) & (out.measure == "success")
+    if row.any():
+        alone = out[out.robot.isin(generated) & (out.measure == "success") & (out.p < 1 - CONFIDENCE)]
+        wins, robots = int(out.loc[row, "wins"].iloc[0]), int(out.loc[row, "sets"].iloc[0])
+        (low,), (high,) = wilson([wins], [robots], CONFIDENCE)
+        out.loc[row, SHARE] = [
+            100.0 * wins / robots, low, high, int((alone.difference > 0).sum()), int((alone.difference < 0).sum())]
+    order = {name: k for k, name in enumerate([RANDOM, *generated])}
+    return out.assign(order=out.robot.map(lambda name: order.get(name, len(order)))).sort_values(
+        "order", kind="stable").drop(columns="order").reset_index(drop=True)

@@ -12,6 +12,7 @@ rule morphology_summary:
         summary=report("{root}summary.csv", caption=caption("morphology_summary"), category="Morphology"),
         png=report("{root}morphology.png", caption=caption("morphology"), category="Morphology"),
         pdf="{root}morphology.pdf",
+        paired=report("{root}paired.csv", caption=caption("morphology_paired"), category="Morphology"),
     wildcard_constraints:
         root=study.MORPHOLOGY,
     params:
@@ -21,7 +22,7 @@ rule morphology_summary:
         "{root}logs/morphology.log",
     shell:
         "modexp morphology --sratio {input.sratio} --details {input.details} --robots {params.robot_files}"
-        " --out {output.summary} --figure {output.png} > {log} 2>&1"
+        " --out {output.summary} --paired {output.paired} --figure {output.png} > {log} 2>&1"
 
 
 rule morphology_gallery:
@@ -41,5 +42,5 @@ rule morphology_gallery:
 
 rule morphology:
     input:
-        [f"{study.MORPHOLOGY}{path}" for path in ("summary.csv", "morphology.png", "gallery.png", "study.json",
+        [f"{study.MORPHOLOGY}{path}" for path in ("summary.csv", "paired.csv", "morphology.png", "gallery.png", "study.json",
                                                    *[f"tables/{name}.csv" for name in TABLES])],
