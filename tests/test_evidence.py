@@ -119,3 +119,18 @@ def test_scenarios_compare_each_strategy_against_the_first_scenario_on_the_same_
     assert "more:a - more:m" not in out.loc["success"].index.get_level_values(1)  # more has m only
     # m at level 1: 9, 9, 10 -> 10, 10, 10 successes of 10: +10, +10, 0 points
     assert out.loc[("success", "1", "more:m - base:m"), "difference"] == pytest.approx(20 / 3)
+
+
+def test_the_spread_between_seeds_is_the_range_of_each_comparison_over_the_scenarios():
+    base = table(ROWS)
+    other = base.assign(successes=np.where(base.strategy == "a", (base.successes + 2).clip(upper=10), base.successes))
+    other = other.assign(success=100.0 * other.successes / other.runs)
+    out = evidence.spread({"s1": base, "s2": other}).set_index(["measure", "levels", "compared"])
+    assert list(out.columns[:3]) == ["robot", "s1", "s2"]
+    # a at level 1: 10, 9, 8 -> 10, 10, 10 of 10 successes: 90 and 100 %, spread 10 points
+    row = out.loc[("success", "1", "a")]
+    assert (row.s1, row.s2, row["mean"], row.spread) == pytest.approx((90, 100, 95, 10))
+    # a - m at level 1: +10, 0, -20 -> +10, +10, 0 points: the sign flips with the seed
+    row = out.loc[("success", "1", "a - m")]
+    assert (row.s1, row.s2, row.spread) == pytest.approx((-10 / 3, 20 / 3, 10)) and not row.consistent
+    assert out.loc[("success", "1", "a - r"), "consistent"]  # +50, +30, +40 -> +50, +40, +60

@@ -143,6 +143,9 @@ def test_scenarios_run_side_by_side_and_share_what_they_do_not_change(smoke_stud
     assert (results / "scenarios/wide/figures/fig10.png").stat().st_size
     paired = pd.read_csv(results / "scenarios/paired.csv").set_index(["measure", "pair"])
     assert {"narrow:a - narrow:m", "wide:a - wide:m", "wide:m - narrow:m"} <= set(paired.loc["success"].index)
+    spread = pd.read_csv(results / "scenarios/spread.csv").set_index(["measure", "compared"])
+    assert list(spread.columns[:3]) == ["robot", "levels", "narrow"] and {"a - m", "m"} <= set(spread.loc["success"].index)
+    assert (spread.spread == (spread[["narrow", "wide"]].max(axis=1) - spread[["narrow", "wide"]].min(axis=1))).all()
     report = snakemake(workdir, "scenarios", "--report", "results/scenarios/report.html", overlays=[overlay])
     assert report.returncode == 0, report.stderr[-3000:]
     html = (results / "scenarios/report.html").read_text(errors="ignore")

@@ -223,7 +223,7 @@ def cmd_compare(args) -> None:
     sets = {name: evidence.per_set(read_table(sratio, ["robot", "level", "broken", "strategy", "runs", "successes"]),
                                    read_table(speed, ["robot", "level", "broken", "strategy", "speed"]))
             for name, sratio, speed in zip(args.names, args.sratio, args.speed)}
-    for frame, out in ((table, args.out), (evidence.across(sets), args.paired)):
+    for frame, out in ((table, args.out), (evidence.across(sets), args.paired), (evidence.spread(sets), args.spread)):
         with atomic_path(out) as tmp:
             frame.to_csv(tmp, index=False, float_format="%.6g")
     figures.comparison(table, args.figure)
@@ -403,6 +403,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--speed", nargs="+", required=True, help="each scenario's tables/speed.csv, in the same order")
     p.add_argument("--out", required=True, help="output CSV (results/scenarios/summary.csv)")
     p.add_argument("--paired", required=True, help="output CSV of the paired comparisons (results/scenarios/paired.csv)")
+    p.add_argument("--spread", required=True, help="output CSV of each comparison's spread over the scenarios"
+                   " (results/scenarios/spread.csv)")
     p.add_argument("--figure", required=True, help="output PNG (a PDF is written beside it)")
     p.set_defaults(func=cmd_compare)
     p = sub.add_parser("morphology", help="the morphology study's summary of the healthy robots, and its figure")

@@ -14,6 +14,7 @@ rule compare:
     output:
         summary=report("results/scenarios/summary.csv", caption=caption("scenarios_summary"), category="Scenarios"),
         paired=report("results/scenarios/paired.csv", caption=caption("scenarios_paired"), category="Scenarios"),
+        spread=report("results/scenarios/spread.csv", caption=caption("scenarios_spread"), category="Scenarios"),
         png=report("results/scenarios/comparison.png", caption=caption("scenarios_comparison"), category="Scenarios"),
         pdf="results/scenarios/comparison.pdf",
     params:
@@ -23,7 +24,8 @@ rule compare:
         "results/logs/compare.log",
     shell:
         "modexp compare --summaries {input.summaries} --sratio {input.sratio} --speed {input.speed}"
-        " --names {params.names} --out {output.summary} --paired {output.paired} --figure {output.png} > {log} 2>&1"
+        " --names {params.names} --out {output.summary} --paired {output.paired}"
+        " --spread {output.spread} --figure {output.png} > {log} 2>&1"
 
 
 rule scenarios:
