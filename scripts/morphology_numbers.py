@@ -1,7 +1,7 @@
 """The numbers docs/REPRODUCTION.md quotes from the morphology study: the pooled test of m
 against r (paired.csv), then what tells the robots m does better on from the others: their
 predefined primitives that fail (D - d below one module size, or infeasible), r's hull and m's,
-and their shape (modules, branch points, depth, pitch hinges).
+and their shape (modules, branch points, depth, pitch hinges, modules off the pivot's layer).
 
   python scripts/morphology_numbers.py docs/morphology
 """
@@ -28,7 +28,8 @@ def robots(summary: pd.DataFrame, paired: pd.DataFrame) -> pd.DataFrame:
                         "gain": test["difference"], "p": test["p"], "r_hull": wide["hull"]["r"],
                         "m_hull": wide["hull"]["m"], "failing": (dd.isna() | (dd < FAILS)).sum(axis=1),
                         "worst_dd": dd.min(axis=1), "branch_points": wide["branch_points"]["r"],
-                        "depth": wide["depth"]["r"], "pitch": wide["pitch"]["r"]})
+                        "depth": wide["depth"]["r"], "pitch": wide["pitch"]["r"],
+                        "off_layer": wide["off_layer"]["r"]})
     return out.loc[summary.robot.drop_duplicates()]
 
 

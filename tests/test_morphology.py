@@ -57,9 +57,11 @@ def test_the_settings_shape_the_trees(tmp_path):
         assert all(mod.parent in (None, mod.index - 1) for mod in robot.modules)  # each joins the last one
         assert all(mod.hinge == "pitch" for mod in robot.modules)
         assert all(abs(pos[2]) < 1e-9 for pos, _ in robot.frames().values())  # one layer
+        assert morphology.shape(robot)["off_layer"] == 0
     bushes = written(tmp_path / "bushes", branching=1.0)
     assert sum(morphology.shape(r)["branch_points"] for r in bushes.values()) > \
         sum(morphology.shape(r)["branch_points"] for r in chains.values())
+    assert sum(morphology.shape(r)["off_layer"] for r in bushes.values()) > 0  # all six faces: some go up or down
 
 
 def test_a_file_is_rewritten_only_when_its_bytes_change(tmp_path):

@@ -115,7 +115,8 @@ def write(settings: dict, folder: str | Path = FOLDER) -> list[str]:
 
 def shape(robot) -> dict:
     """What tells shapes apart in the summary: modules, pitch hinges, branch points (modules
-    with two or more children) and depth (the longest chain from the pivot)."""
+    with two or more children), depth (the longest chain from the pivot) and off_layer (modules
+    above or below the pivot's layer: the 3D part of the tree)."""
     depth = {robot.pivot: 0}
     frames = robot.frames()  # every module, parents before children
     for index in frames:
@@ -124,7 +125,8 @@ def shape(robot) -> dict:
             depth[index] = depth[parent] + 1
     return {"modules": robot.m, "pitch": sum(mod.hinge == "pitch" for mod in robot.modules),
             "branch_points": sum(len(robot.children(mod.index)) > 1 for mod in robot.modules),
-            "depth": max(depth.values())}
+            "depth": max(depth.values()),
+            "off_layer": sum(abs(cell[2]) > 0.5 for cell, _ in frames.values())}
 
 
 def summary(table, details: list[dict], robots: dict) -> "pd.DataFrame":
@@ -149,7 +151,7 @@ def summary(table, details: list[dict], robots: dict) -> "pd.DataFrame":
     out = out.merge(shapes, on="robot").assign(order=lambda frame: frame.robot.map(list(robots).index))
     out = in_order(out, ["order", "strategy"])
     first = ["robot", "modules", "strategy", "sratio", "mean_iterations", "median_speed", "hull"]
-    return out[first + list(progress.columns[2:]) + ["pitch", "branch_points", "depth"]]
+    return out[first + list(progress.columns[2:]) + ["pitch", "branch_points", "depth", "off_layer"]]
 
 
 RANDOM = "random"  # the label of the generated robots pooled in paired.csv
