@@ -42,5 +42,5 @@ rule morphology_gallery:
 
 rule morphology:
     input:
-        [f"{study.MORPHOLOGY}{path}" for path in ("summary.csv", "paired.csv", "morphology.png", "gallery.png", "study.json",
-                                                   *[f"tables/{name}.csv" for name in TABLES])],
+        [f"{study.MORPHOLOGY}{path}" for path in ("summary.csv", "paired.csv", "morphology.png", "gallery.png",
+                                                   "study.json", *[f"tables/{name}.csv" for name in TABLES])],
