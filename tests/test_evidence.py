@@ -130,6 +130,7 @@ def test_the_spread_between_seeds_is_the_range_of_each_comparison_over_the_scena
     # a at level 1: 10, 9, 8 -> 10, 10, 10 of 10 successes: 90 and 100 %, spread 10 points
     row = out.loc[("success", "1", "a")]
     assert (row.s1, row.s2, row["mean"], row.spread) == pytest.approx((90, 100, 95, 10))
+    assert pd.isna(row.consistent)  # a strategy alone has no sign to keep
     # a - m at level 1: +10, 0, -20 -> +10, +10, 0 points: the sign flips with the seed
     row = out.loc[("success", "1", "a - m")]
     assert (row.s1, row.s2, row.spread) == pytest.approx((-10 / 3, 20 / 3, 10)) and not row.consistent

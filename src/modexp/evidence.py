@@ -137,8 +137,8 @@ def spread(sets: dict[str, pd.DataFrame]) -> pd.DataFrame:
     comparison (a strategy's mean over the sets, or a pair's paired difference), its value in
     each scenario (a column each), their mean and their spread (largest less smallest). Across
     scenarios that differ only in the study seed the spread is the learning's noise: a strategy
-    difference stands out of it when every scenario has its sign (`consistent`) and its mean
-    exceeds the spread. Only what every scenario has is compared."""
+    difference stands out of it when every scenario has its sign (`consistent`, of pairs only)
+    and its mean exceeds the spread. Only what every scenario has is compared."""
     keys = ["robot", "levels", "measure", "compared"]
     long = []
     for name, frame in sets.items():
@@ -148,8 +148,9 @@ def spread(sets: dict[str, pd.DataFrame]) -> pd.DataFrame:
     wide = pd.concat(long).pivot_table(index=keys, columns="scenario", values="mean", sort=False)
     wide = wide.reindex(columns=list(sets)).dropna()  # what every scenario has (r200 has r alone)
     out = wide.assign(mean=wide.mean(axis=1), spread=wide.max(axis=1) - wide.min(axis=1),
-                      consistent=wide.gt(0).all(axis=1) | wide.lt(0).all(axis=1))
-    return out.reset_index().rename_axis(columns=None)
+                      consistent=wide.gt(0).all(axis=1) | wide.lt(0).all(axis=1)).reset_index()
+    out["consistent"] = out["consistent"].where(out["compared"].str.contains(" - "))  # of a pair, not a strategy alone
+    return out.rename_axis(columns=None)
 
 
 def survival(trials: pd.DataFrame, k_max: int, k_extended: int, step: int = SURVIVAL_STEP) -> pd.DataFrame:
