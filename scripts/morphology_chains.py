@@ -42,25 +42,26 @@ def upright(learner: Learner, states: np.ndarray) -> np.ndarray:
 
 
 def chains(learner: Learner, x: np.ndarray) -> dict:
-    """The feasible share of two-step chains and of REPEATS runs of one primitive, and the
-    reasons of the infeasible ones."""
+    """The feasible share of two-step chains and of REPEATS runs of one primitive; the reasons
+    of the infeasible runs (chains and repeats counted together); and the share of infeasible
+    chains that end with the whole robot upside down."""
     healthy, k = Failure(), len(x)
-    first = learner.simulate(x, healthy)
+    first = learner.simulate(x, healthy)  # from rest: the chains' first step and the repeats' first run
     ok = np.flatnonzero(first.feasible)
     pairs = [(p, q) for p in ok for q in range(k)]
     second = learner.simulate(x[[q for _, q in pairs]], healthy, first.end_state[[p for p, _ in pairs]])
-    state, alive, reasons = learner.start[None].repeat(k, axis=0), np.ones(k, dtype=bool), Counter()
-    for _ in range(REPEATS):
+    reasons = Counter(REASONS[int(r)] for r in np.r_[first.reason[~first.feasible], second.reason[~second.feasible]])
+    state, alive = first.end_state, first.feasible.copy()
+    for _ in range(REPEATS - 1):
         outcome = learner.simulate(x, healthy, state)
         reasons.update(REASONS[int(r)] for r in outcome.reason[alive & ~outcome.feasible])
         alive &= outcome.feasible
         state = outcome.end_state
-    reasons.update(REASONS[int(r)] for r in second.reason[~second.feasible])
-    over = second.reason != 0
-    flipped = (upright(learner, second.end_state[over]) < 0).sum() if over.any() else 0
+    failed = ~second.feasible
+    flipped = (upright(learner, second.end_state[failed]) < 0).sum() if failed.any() else 0
     return {"from_rest": len(ok) / k, "two_step": second.feasible.mean() if pairs else 0.0,
             "repeated": alive.mean(), "turned_over": reasons["turned over"], "diverged": reasons["diverged"],
-            "robot_flipped": flipped / max(over.sum(), 1)}
+            "robot_flipped": flipped / max(failed.sum(), 1)}
 
 
 def main() -> None:
