@@ -38,7 +38,7 @@ def per_set(table: pd.DataFrame, speed: pd.DataFrame) -> pd.DataFrame:
     return out.assign(success=100.0 * out["successes"] / out["runs"])
 
 
-def by_levels(sets: pd.DataFrame):
+def _levels(sets: pd.DataFrame):
     """Each level of each robot, then its failure levels (1 and up) pooled: (robot, label, rows)."""
     for robot, sub in sets.groupby("robot", sort=True):
         for level, rows in sub.groupby("level", sort=True):
@@ -65,7 +65,7 @@ def rates(sets: pd.DataFrame) -> pd.DataFrame:
     success also the runs and successes with the Wilson interval over runs, which takes the
     runs as independent (the narrower, optimistic interval)."""
     rows = []
-    for robot, levels, sub in by_levels(sets):
+    for robot, levels, sub in _levels(sets):
         for strategy in STRATEGIES:
             group = sub[sub.strategy == strategy]
             for measure in MEASURES if len(group) else ():
@@ -91,7 +91,7 @@ def paired(sets: pd.DataFrame, pairs=PAIRS) -> pd.DataFrame:
     index = ["robot", "level", "broken"]
     wide = sets.pivot_table(index=index, columns="strategy", values=["successes", "runs", *MEASURES])
     rows = []
-    for robot, levels, sub in by_levels(sets):
+    for robot, levels, sub in _levels(sets):
         cells = wide.loc[pd.MultiIndex.from_frame(sub[index].drop_duplicates())]
         for measure in [m for m in MEASURES if m in cells.columns.get_level_values(0)]:
             for x, y in pairs:

@@ -2,7 +2,7 @@
 
     python -m modexp.findings docs/evidence     # or docs/full: any folder with the study's tables
 
-It reads the study's sratio.csv, rates.csv and paired.csv (modexp.evidence made the last two),
+It reads the study's summary.csv, rates.csv and paired.csv (modexp.evidence made the last two),
 and beside the study (by default in the folder above it) the seeds scenario
 (scenarios/seeds: summary.csv, spread.csv) and the morphology study (morphology: paired.csv),
 and prints two Markdown tables: the bar each of the paper's words stands for, and the findings,
@@ -26,8 +26,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from .evidence import by_levels
-from .sratio import summary, wilson
+from .sratio import wilson
 
 ALPHA = 0.05  # the sign test (or, for one set, Fisher's exact test) agrees when p < ALPHA
 YES, NO, NOT_SHOWN, CALIBRATION = "**Yes**", "**No**", "not shown", "calibration target"
@@ -104,7 +103,7 @@ def judge(evidence: Evidence, bar: float, above: bool = True) -> tuple[str, str]
     if evidence.p is None:
         return (YES if side > 0 else NO), place
     test = f"{evidence.test}: p = {evidence.p:.3g}"
-    if evidence.wins is not None:
+    if evidence.wins is not None and where == "the interval":
         test += f", {evidence.wins + evidence.losses} sets differ"
     majority = _sign(toward * (evidence.wins - evidence.losses)) if evidence.wins is not None else side
     if evidence.p < ALPHA and majority == side:
@@ -123,7 +122,7 @@ def _signed(x: float, digits: int) -> str:
 @dataclass
 class Study:
     """The tables the findings rest on: the study's, the seeds scenario's and the morphology study's."""
-    sratio: pd.DataFrame
+    summary: pd.DataFrame
     rates: pd.DataFrame
     paired: pd.DataFrame
     seeds: pd.DataFrame
@@ -133,7 +132,7 @@ class Study:
 
 def load(folder: Path, seeds: Path, morphology: Path) -> Study:
     """The tables, read as modexp wrote them (levels as text: "1-3" is a pooled label)."""
-    paths = (folder / "sratio.csv", folder / "rates.csv", folder / "paired.csv", seeds / "summary.csv",
+    paths = (folder / "summary.csv", folder / "rates.csv", folder / "paired.csv", seeds / "summary.csv",
              seeds / "spread.csv", morphology / "paired.csv")
     return Study(*(pd.read_csv(path, dtype={"levels": str, "broken": str}) for path in paths))
 
@@ -143,12 +142,21 @@ def _order(labels) -> list[str]:
     return sorted((x for x in labels if x != "0"), key=lambda x: ("-" not in x, x))
 
 
-def shares(table: pd.DataFrame) -> pd.DataFrame:
-    """Per robot, levels (each, and the failed ones pooled) and strategy: the sets at s-ratio 100 %
-    with their share's Wilson interval over the sets (sratio.summary on each group)."""
-    no_speed = pd.DataFrame(columns=["robot", "level", "strategy", "speed"])
-    out = pd.concat([summary(rows.assign(level=label), no_speed) for _, label, rows in by_levels(table)])
-    return out.assign(full=(out.share_100 * out.sets / 100).round().astype(int)).rename(columns={"level": "levels"})
+def shares(summary: pd.DataFrame, rates: pd.DataFrame) -> pd.DataFrame:
+    """Per robot, levels and strategy: the sets at s-ratio 100 % and their share's Wilson
+    interval over the sets, summary.csv's per level and pooled over the levels that rates.csv
+    pools (its label "1-3", modexp.evidence's): the pooled sets are the levels' sets together."""
+    per_level = summary.assign(levels=summary.level.astype(str),
+                               full=(summary.share_100 * summary.sets / 100).round().astype(int))
+    out = [per_level]
+    for robot, label in rates.loc[rates.levels.str.contains("-"), ["robot", "levels"]].drop_duplicates().itertuples(index=False):
+        first, last = (int(level) for level in label.split("-"))
+        pool = per_level[(per_level.robot == robot) & per_level.level.between(first, last)]
+        pooled = pool.groupby("strategy", sort=False)[["full", "sets"]].sum().reset_index()
+        low, high = wilson(pooled.full, pooled.sets)
+        out.append(pooled.assign(robot=robot, levels=label, share_100=100.0 * pooled.full / pooled.sets,
+                                 share_100_low=low, share_100_high=high))
+    return pd.concat(out, ignore_index=True)
 
 
 def spreads(seeds: pd.DataFrame, spread: pd.DataFrame) -> dict:
@@ -176,13 +184,17 @@ def _calibration(robot: str, levels: str, strategy: str) -> str | None:
     return None
 
 
-def _pooled_calibration(robot: str, strategy: str, sets: pd.DataFrame) -> str | None:
-    """Pooled levels that hold a calibrated level: which, and how many of the sets it gives."""
-    inside = [str(level) for level in sorted(sets.level.unique()) if (robot, str(level), strategy) in CALIBRATED]
-    if len(inside) and sets.level.nunique() > 1:
-        count = int(sets.level.astype(str).isin(inside).sum())
-        return f"includes the calibrated level {', '.join(inside)} ({count} of {len(sets)} sets)"
-    return None
+def _pooled_calibration(robot: str, strategy: str, label: str, summary: pd.DataFrame) -> str | None:
+    """Pooled levels that hold a calibrated level: which, and how many of the pool's sets it gives."""
+    if "-" not in label:
+        return None
+    first, last = (int(level) for level in label.split("-"))
+    pool = summary[(summary.robot == robot) & (summary.strategy == strategy) & summary.level.between(first, last)]
+    inside = pool[[(robot, str(level), strategy) in CALIBRATED for level in pool.level]]
+    if inside.empty:
+        return None
+    levels = ", ".join(str(level) for level in inside.level)
+    return f"includes the calibrated level {levels} ({inside.sets.sum()} of {pool.sets.sum()} sets)"
 
 
 def healthy_rows(study: Study, spread: dict) -> list[dict]:
@@ -216,21 +228,21 @@ def share_rows(study: Study, spread: dict, robot: str, strategy: str, word: str)
     """"<strategy> reaches s-ratio 100 % for <word> sets", per levels (Wilson over the sets)."""
     bar = BARS[word]
     claim = f"{robot.title()}: {strategy} reaches s-ratio 100 % for {word} of the sets."
-    table = shares(study.sratio)
-    levels = {label: rows for r, label, rows in by_levels(study.sratio) if r == robot}
+    table = shares(study.summary, study.rates)
+    table = table[(table.robot == robot) & (table.strategy == strategy)].set_index("levels")
     rows = []
-    for label in _order(levels):
-        s = table[(table.robot == robot) & (table.levels == label) & (table.strategy == strategy)].iloc[0]
+    for label in _order(table.index):
+        s = table.loc[label]
         verdict, why = judge(Evidence(s.share_100, s.share_100_low, s.share_100_high), bar.value)
         calibrated = _calibration(robot, label, strategy)
-        pooled = _pooled_calibration(robot, strategy, levels[label][levels[label].strategy == strategy])
+        pooled = _pooled_calibration(robot, strategy, label, study.summary)
         if calibrated:
             verdict, why = CALIBRATION, calibrated
         elif pooled:
             why = f"{why}; {pooled}"
         rows.append({"claim": claim, "robot": robot, "levels": label, "verdict": verdict,
-                     "ours": f"{s.full} of {s.sets} sets, {s.share_100:.0f} % [{s.share_100_low:.0f}-{s.share_100_high:.0f}]",
-                     "why": _noted(why, spread.get((robot, label, "share", strategy)), s.share_100 - bar.value, 0)})
+                     "ours": f"{s.full} of {s.sets} sets, {s.share_100:.1f} % [{s.share_100_low:.1f}-{s.share_100_high:.1f}]",
+                     "why": _noted(why, spread.get((robot, label, "share", strategy)), s.share_100 - bar.value, 1)})
     return rows
 
 
@@ -246,7 +258,7 @@ def pair_rows(study: Study, spread: dict, claim: str, pair: str, measure: str, w
             d = mine.loc[label]
             verdict, why = judge(_compared(d), bar.value)
             rows.append({"claim": claim, "robot": robot, "levels": label, "verdict": verdict,
-                         "ours": f"{pair}: {_difference(d, digits)}, {d.wins}/{d.losses}/{d.ties} sets",
+                         "ours": f"{pair}: {_difference(d, digits)}",
                          "why": _noted(why, spread.get((robot, label, measure, pair)), d.difference, digits)})
     return rows
 
@@ -257,9 +269,11 @@ def _compared(d) -> Evidence:
     return Evidence(float(d.difference), float(d.low), float(d.high), int(d.wins), int(d.losses), p, d.test)
 
 
-def _difference(d, digits: int) -> str:
-    interval = f" [{_signed(d.low, digits)}, {_signed(d.high, digits)}]" if pd.notna(d.low) else " (one set: its runs)"
-    return _signed(d.difference, digits) + interval
+def _difference(d, digits: int, units: str = "sets") -> str:
+    """A paired difference with its interval and the sets won / lost / tied (one set: its runs decide)."""
+    if pd.isna(d.low):
+        return f"{_signed(d.difference, digits)} (one {units[:-1]}: its runs)"
+    return f"{_signed(d.difference, digits)} [{_signed(d.low, digits)}, {_signed(d.high, digits)}], {d.wins}/{d.losses}/{d.ties} {units}"
 
 
 def robot_rows(study: Study, spread: dict, better: str = "lizard", worse: str = "quadropod") -> list[dict]:
@@ -308,7 +322,7 @@ def morphology_rows(study: Study) -> list[dict]:
         d = table[table.robot == name].iloc[0]
         verdict, why = judge(_compared(d), BARS["beats"].value)
         rows.append({"claim": claim, "robot": name, "levels": "0", "verdict": verdict,
-                     "ours": f"m - r: {_difference(d, 1)}, {d.wins}/{d.losses}/{d.ties} robots", "why": why})
+                     "ours": f"m - r: {_difference(d, 1, 'robots')}", "why": why})
     return rows
 
 
@@ -349,7 +363,7 @@ def markdown(study: Study) -> str:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m modexp.findings", description=__doc__.splitlines()[0])
-    p.add_argument("folder", type=Path, help="a study's tables: sratio.csv, rates.csv, paired.csv (docs/evidence)")
+    p.add_argument("folder", type=Path, help="a study's tables: summary.csv, rates.csv, paired.csv (docs/evidence)")
     p.add_argument("--seeds", type=Path, help="the seeds scenario's tables (default: FOLDER/../scenarios/seeds)")
     p.add_argument("--morphology", type=Path, help="the morphology study's tables (default: FOLDER/../morphology)")
     args = p.parse_args(argv)
