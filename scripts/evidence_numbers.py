@@ -5,7 +5,7 @@
 
 Per robot, level and strategy: the share of failure sets at s-ratio 100 % with its 95 % Wilson
 interval over the sets, at K_max and at k_extended; the budget k at which a share first reaches
-70 % (the paper's "more than 70 %" for the Lizard's m); per-run success and the paired
+more than 70 % (the paper's "more than 70 %" for the Lizard's m, its bar modexp.findings.BARS'); per-run success and the paired
 differences between strategies (rates.csv, paired.csv); and, where trials.csv is there, what
 the runs past K_max cost in simulations.
 """
@@ -19,19 +19,22 @@ from pathlib import Path
 import pandas as pd
 
 from modexp.evaluation import STRATEGIES
+from modexp.findings import BARS
 from modexp.sratio import budget_share, wilson
+
+MORE_THAN = BARS["more than 70 %"].value  # the paper's "more than 70 %": a share above it, not at it
 
 
 def shares(summary: pd.DataFrame, budget: pd.DataFrame) -> str:
     by_k = budget_share(budget)
     k_ext = int(budget.k.max())
     rows = [f"| robot | level | strategy | sets | at s-ratio 100 % by K_max [95 % interval] | by k = {k_ext} |"
-            " mean s-ratio | median speed | first k with 70 % of sets at 100 % |",
+            f" mean s-ratio | median speed | first k with more than {MORE_THAN:g} % of sets at 100 % |",
             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for row in summary.itertuples():
         line = by_k[(by_k.robot == row.robot) & (by_k.level == row.level) & (by_k.strategy == row.strategy)]
         at_ext = float(line[line.k == k_ext].percent.iloc[0])
-        reached = line[line.percent >= 70].k
+        reached = line[line.percent > MORE_THAN].k
         rows.append(f"| {row.robot} | {row.level} | {row.strategy} | {row.sets} | {row.share_100:.0f} %"
                     f" [{row.share_100_low:.0f}-{row.share_100_high:.0f}] | {at_ext:.0f} % | {row.mean_sratio:.1f} |"
                     f" {row.median_speed:.2f} | {int(reached.min()) if len(reached) else 'not by ' + str(k_ext)} |")
@@ -48,11 +51,13 @@ def pooled(budget: pd.DataFrame, robot: str, levels, k_max: int) -> str:
         sets = int(line.sets.iloc[0])
         full = (line.percent * sets / 100).round().astype(int)
         low, high = wilson([full[k_max]], [sets])
-        crossing = line[line.percent >= 70]
+        crossing = line[line.percent > MORE_THAN]
+        before = line.percent[line.index < crossing.index[0]] if len(crossing) else line.percent
         lines.append(f"- {robot}, levels {min(levels)}-{max(levels)}, {strategy}: {full[k_max]} of {sets} sets at 100 %"
                      f" by K_max ({100 * full[k_max] / sets:.0f} %, [{low[0]:.0f}-{high[0]:.0f}]),"
                      f" {full.iloc[-1]} by k = {full.index[-1]};"
-                     f" 70 % of sets first at k = {crossing.index[0] if len(crossing) else 'never'}")
+                     f" more than {MORE_THAN:g} % of sets first at k = {crossing.index[0] if len(crossing) else 'never'}"
+                     + (f" ({before.iloc[-1]:.1f} % at k = {before.index[-1]})" if len(before) else ""))
     return "\n".join(lines)
 
 
