@@ -142,6 +142,12 @@ def _order(labels) -> list[str]:
     return sorted((x for x in labels if x != "0"), key=lambda x: ("-" not in x, x))
 
 
+def _pool(summary: pd.DataFrame, robot: str, label: str) -> pd.DataFrame:
+    """summary.csv's rows of a robot's levels named by a label: "2" one level, "1-3" levels 1 to 3."""
+    first, _, last = label.partition("-")
+    return summary[(summary.robot == robot) & summary.level.between(int(first), int(last or first))]
+
+
 def shares(summary: pd.DataFrame, rates: pd.DataFrame) -> pd.DataFrame:
     """Per robot, levels and strategy: the sets at s-ratio 100 % and their share's Wilson
     interval over the sets, summary.csv's per level and pooled over the levels that rates.csv
@@ -149,10 +155,9 @@ def shares(summary: pd.DataFrame, rates: pd.DataFrame) -> pd.DataFrame:
     per_level = summary.assign(levels=summary.level.astype(str),
                                full=(summary.share_100 * summary.sets / 100).round().astype(int))
     out = [per_level]
-    for robot, label in rates.loc[rates.levels.str.contains("-"), ["robot", "levels"]].drop_duplicates().itertuples(index=False):
-        first, last = (int(level) for level in label.split("-"))
-        pool = per_level[(per_level.robot == robot) & per_level.level.between(first, last)]
-        pooled = pool.groupby("strategy", sort=False)[["full", "sets"]].sum().reset_index()
+    pools = rates.loc[rates.levels.str.contains("-"), ["robot", "levels"]].drop_duplicates()
+    for robot, label in pools.itertuples(index=False):
+        pooled = _pool(per_level, robot, label).groupby("strategy", sort=False)[["full", "sets"]].sum().reset_index()
         low, high = wilson(pooled.full, pooled.sets)
         out.append(pooled.assign(robot=robot, levels=label, share_100=100.0 * pooled.full / pooled.sets,
                                  share_100_low=low, share_100_high=high))
@@ -186,12 +191,9 @@ def _calibration(robot: str, levels: str, strategy: str) -> str | None:
 
 def _pooled_calibration(robot: str, strategy: str, label: str, summary: pd.DataFrame) -> str | None:
     """Pooled levels that hold a calibrated level: which, and how many of the pool's sets it gives."""
-    if "-" not in label:
-        return None
-    first, last = (int(level) for level in label.split("-"))
-    pool = summary[(summary.robot == robot) & (summary.strategy == strategy) & summary.level.between(first, last)]
+    pool = _pool(summary[summary.strategy == strategy], robot, label)
     inside = pool[[(robot, str(level), strategy) in CALIBRATED for level in pool.level]]
-    if inside.empty:
+    if inside.empty or len(pool) < 2:
         return None
     levels = ", ".join(str(level) for level in inside.level)
     return f"includes the calibrated level {levels} ({inside.sets.sum()} of {pool.sets.sum()} sets)"
@@ -241,7 +243,8 @@ def share_rows(study: Study, spread: dict, robot: str, strategy: str, word: str)
         elif pooled:
             why = f"{why}; {pooled}"
         rows.append({"claim": claim, "robot": robot, "levels": label, "verdict": verdict,
-                     "ours": f"{s.full} of {s.sets} sets, {s.share_100:.1f} % [{s.share_100_low:.1f}-{s.share_100_high:.1f}]",
+                     "ours": f"{s.full} of {s.sets} sets, {s.share_100:.1f} %"
+                             f" [{s.share_100_low:.1f}-{s.share_100_high:.1f}]",
                      "why": _noted(why, spread.get((robot, label, "share", strategy)), s.share_100 - bar.value, 1)})
     return rows
 
@@ -273,13 +276,15 @@ def _difference(d, digits: int, units: str = "sets") -> str:
     """A paired difference with its interval and the sets won / lost / tied (one set: its runs decide)."""
     if pd.isna(d.low):
         return f"{_signed(d.difference, digits)} (one {units[:-1]}: its runs)"
-    return f"{_signed(d.difference, digits)} [{_signed(d.low, digits)}, {_signed(d.high, digits)}], {d.wins}/{d.losses}/{d.ties} {units}"
+    interval = f"[{_signed(d.low, digits)}, {_signed(d.high, digits)}]"
+    return f"{_signed(d.difference, digits)} {interval}, {d.wins}/{d.losses}/{d.ties} {units}"
 
 
 def robot_rows(study: Study, spread: dict, better: str = "lizard", worse: str = "quadropod") -> list[dict]:
     """"The Quadropod suffers more": per strategy and levels, the robots' per-run success; the
     difference's interval spans every value the two intervals allow (no overlap: it excludes 0)."""
-    claim, bar = f"The {worse.title()} suffers more than the {better.title()} (especially at levels 2-3).", BARS["suffers more"]
+    claim = f"The {worse.title()} suffers more than the {better.title()} (especially at levels 2-3)."
+    bar = BARS["suffers more"]
     success = study.rates[study.rates.measure == "success"].set_index(["robot", "levels", "strategy"])
     rows = []
     for strategy in success.index.get_level_values("strategy").unique():
