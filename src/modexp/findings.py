@@ -376,8 +376,11 @@ def main(argv=None) -> int:
     morphology = args.morphology or args.folder.parent / "morphology"
     try:
         text = markdown(load(args.folder, seeds, morphology))
-    except (OSError, ValueError, KeyError, IndexError) as err:
+    except (OSError, ValueError) as err:
         sys.exit(f"modexp.findings: {err}")
+    except (KeyError, IndexError) as err:  # a table without a robot, level or pair the findings need
+        sys.exit(f"modexp.findings: {args.folder}: the tables lack {err}"
+                 " (the findings need the Lizard and the Quadropod at levels 0-3)")
     sys.stdout.write(text)
     return 0
 
