@@ -20,9 +20,10 @@ comma := ,
 STAMP := $(BIN)/.installed$(if $(strip $(EXTRAS)),-$(subst $(comma),-,$(strip $(EXTRAS))))
 CONFIG ?=
 CONFIGFILES = $(if $(strip $(CONFIG)),--configfile $(CONFIG))
-# A run killed by a signal or a power loss leaves Snakemake's lock behind: removed only when its
-# holder is provably dead, never when it ran on another host (scripts/unlock_if_idle.py, whose
-# --run records each run's host, pid and start time in .snakemake/modexp-run.json).
+# A run killed by SIGKILL, the OOM killer or a power loss leaves Snakemake's lock behind. RUN records
+# each run's host, boot, pid and lock in .snakemake/modexp-run.json; RECOVER removes a lock only when
+# that record shows its run dead on this host, and otherwise stops with one line naming the holder
+# and the `snakemake --unlock` to run by hand (scripts/unlock_if_idle.py).
 RECOVER = $(BIN)/modexp config $(CONFIG) && $(BIN)/python scripts/unlock_if_idle.py $(CONFIG)
 RUN = $(BIN)/python scripts/unlock_if_idle.py --run
 

@@ -1,47 +1,21 @@
-"""Remove Snakemake's stale lock in a work directory, only when its holder is provably dead.
+"""Release the Snakemake lock of a make run that died on this host; never one that may be live elsewhere.
 
-A Snakemake killed by a signal, the OOM killer or a power loss leaves .snakemake/locks behind,
-and the next run stops with a LockException until `snakemake --unlock`. Unlocking is safe only
-when the run that took the lock is dead, and over a shared filesystem that run may be live on
-another machine, where this one cannot see its processes. So the Makefile's runs record their
-holder, and a lock is released only on proof:
+A Snakemake killed by SIGKILL, the OOM killer or a power loss leaves .snakemake/locks behind, and
+the next run stops with a LockException whose message names `snakemake --unlock`. That command
+checks nothing, and over a shared filesystem the run that holds the lock may be live on another
+host (issue 27). The Makefile's runs therefore go through `--run`, which records the holder in
+.snakemake/modexp-run.json (host, boot id, pid, the pid's start time and the lock files it took),
+and the step before each run releases a lock only on that proof:
 
-    .venv/bin/python scripts/unlock_if_idle.py [--directory DIR] [CONFIGFILE ...]
     .venv/bin/python scripts/unlock_if_idle.py --run .venv/bin/snakemake ARG ...
+    .venv/bin/python scripts/unlock_if_idle.py [--directory DIR] [CONFIGFILE ...]
 
-`--run` starts the command (Snakemake, in this directory) and writes .snakemake/modexp-run.json:
-host name, boot id, Snakemake's pid and its process start time, the start time, and, once
-Snakemake has taken its lock, the lock files it wrote (name and mtime). The record is removed
-when Snakemake ends and its lock is gone; after a SIGKILL or a power loss it stays, beside the
-lock. A record whose lock files are still there (another live run's) is never overwritten. When
-Snakemake fails, `--run` ends with one line naming the jobs that failed and their logs (with
-keep-going, Snakemake names each failure when it happens, maybe hours before the end).
-
-Without `--run` (the Makefile's RECOVER, before each run) the lock is judged:
-
-- no lock files: nothing to do;
-- a Snakemake process runs on this host with this directory as its working directory: the lock
-  stays (exit 0, as before; Snakemake itself then refuses to start);
-- the record describes this very lock (the same lock files, names and mtimes):
-  - written on another host: never released here. Exit 1 with one line naming the host, pid
-    and start time, and how to unlock by hand if that run really is dead;
-  - written on this host, same boot: released when the pid is gone, is a zombie, or is another
-    process now (its start time differs); a live holder keeps its lock (exit 0);
-  - this host's name but another boot id: released when this host booted after the run started
-    (the run died with the reboot); otherwise it is another machine of the same name: exit 1;
-- no record for this lock (a run started by hand, not through make): the lock's holder is
-  judged from Snakemake's own logs, whose header names the host (`Host: ...`). Every log in
-  .snakemake/log written since a minute before the lock was taken (the lock files' mtime) is
-  read: the holder's is among them, since a run writes its log right after taking its lock
-  ("Using shell", the job table) and every time a job starts or ends, and so is every later
-  attempt. The lock is released only when there is at least one such log and every one of them
-  names this host (and, as above, no Snakemake runs here): the run that holds it ran here and
-  is gone. A log naming another host, a log without a header, or no log at all: exit 1, the
-  lock stays (a live run elsewhere looks exactly like that). Errors go to the safe side: an
-  attempt from another host after the kill keeps the lock until `snakemake --unlock` by hand.
-
-Released means `snakemake --unlock` with the run's --configfile overlays (Snakemake parses the
-workflow), then the record is removed.
+Released (exit 0): the record names exactly these lock files, this host and this boot, and its
+pid is gone or is another process now. Anything else keeps the lock (exit 1, one line: who may
+hold it, and the --unlock command for when that run really is dead): a record from another host
+or an earlier boot (the same name may be another machine), a live holder, or no record for this
+lock (a run started by hand). After a failed run `--run` names the failed jobs in one line:
+with keep-going Snakemake reports each one when it happens, maybe hours before its end.
 """
 
 from __future__ import annotations
@@ -55,20 +29,14 @@ import socket
 import subprocess
 import sys
 import time
-from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 ROOT = Path(__file__).resolve().parents[1]
 RECORD = Path(".snakemake") / "modexp-run.json"
 LOCKS = Path(".snakemake") / "locks"
 LOGS = Path(".snakemake") / "log"
-LOG_MARGIN_S = 60      # logs written up to this long before the lock was taken count as its run's
 POLL_S = 0.5           # --run: how often to look for the lock Snakemake takes
-
-
-# ---------------------------------------------------------------------------------- this host
-def hostname() -> str:
-    return socket.gethostname()
 
 
 def boot_id() -> str | None:
@@ -78,60 +46,23 @@ def boot_id() -> str | None:
         return None
 
 
-def boot_time() -> float | None:
-    try:
-        for line in Path("/proc/stat").read_text().splitlines():
-            if line.startswith("btime "):
-                return float(line.split()[1])
-    except OSError:
-        pass
-    return None
-
-
 def process_start(pid: int) -> int | None:
-    """The process's start time (clock ticks since boot, /proc/PID/stat field 22); None when no
-    such process runs (gone, or a zombie)."""
+    """Start time of PID (clock ticks since boot), which tells it from a later process with the
+    same pid; None when it is gone or a zombie."""
     try:
         stat = Path(f"/proc/{pid}/stat").read_text()
     except OSError:
         return None
     fields = stat[stat.rindex(")") + 2:].split()   # the command name may hold spaces and ')'
-    if fields[0] in ("Z", "X"):
-        return None
-    return int(fields[19])
+    return None if fields[0] in ("Z", "X") else int(fields[19])
 
 
-def snakemake_runs_in(directory: Path) -> bool:
-    ours = {os.getpid(), os.getppid()}
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit() or int(entry.name) in ours:
-            continue
-        try:
-            argv = (entry / "cmdline").read_bytes().split(b"\0")[:3]
-            cwd = Path(os.readlink(entry / "cwd")).resolve()
-        except OSError:  # gone, or not ours to read
-            continue
-        if cwd == directory and any(Path(a.decode(errors="ignore")).name == "snakemake" for a in argv):
-            return True
-    return False
-
-
-# ------------------------------------------------------------------------ the lock and record
 def lock_files(directory: Path) -> dict[str, int]:
-    """Snakemake's lock files in DIRECTORY, name -> mtime (ns)."""
-    found = {}
+    """Snakemake's lock files in DIRECTORY, name -> mtime (ns): what a record is matched against."""
     try:
-        entries = list((directory / LOCKS).iterdir())
+        return {f.name: f.stat().st_mtime_ns for f in (directory / LOCKS).iterdir() if f.name.endswith(".lock")}
     except OSError:
-        return found
-    for f in entries:
-        try:
-            st = f.stat()
-        except OSError:
-            continue
-        if f.name.endswith(".lock") and f.is_file():
-            found[f.name] = st.st_mtime_ns
-    return found
+        return {}
 
 
 def read_record(directory: Path) -> dict | None:
@@ -143,40 +74,13 @@ def read_record(directory: Path) -> dict | None:
 
 
 def write_record(directory: Path, record: dict) -> None:
-    path = directory / RECORD
-    tmp = path.with_name(f".{path.name}.{os.getpid()}")
+    tmp = (directory / RECORD).with_name(f".{RECORD.name}.{os.getpid()}")
     tmp.write_text(json.dumps(record, indent=1) + "\n")
-    os.replace(tmp, path)
+    os.replace(tmp, directory / RECORD)
 
 
-def remove_record(directory: Path) -> None:
-    try:
-        (directory / RECORD).unlink()
-    except FileNotFoundError:
-        pass
-
-
-def describes(record: dict | None, locks: dict[str, int]) -> bool:
-    """Whether RECORD is the record of the run that took exactly these lock files."""
-    return bool(record) and bool(locks) and record.get("locks") == locks
-
-
-def log_host(log: Path) -> str | None:
-    """The host a Snakemake log's header names (`Host: ...`), None without a header."""
-    try:
-        with log.open(errors="replace") as f:
-            for _, line in zip(range(200), f):
-                if line.strip().startswith("Host:"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return None
-
-
-# ----------------------------------------------------------------------------------- judging
-@dataclass
-class Verdict:
-    action: str     # "free" (no lock), "live" (kept, a live run here), "release", "held" (kept: exit 1)
+class Verdict(NamedTuple):
+    action: str     # "free" (no lock), "release", "held" (kept: exit 1)
     reason: str
 
 
@@ -184,71 +88,23 @@ def judge(directory: Path) -> Verdict:
     locks = lock_files(directory)
     if not locks:
         return Verdict("free", "no lock")
-    if snakemake_runs_in(directory):
-        return Verdict("live", f"a Snakemake runs in {directory}; its lock stays")
     record = read_record(directory)
-    if describes(record, locks):
-        return judge_record(record)
-    return judge_logs(directory, locks)
-
-
-def holder(record: dict) -> str:
-    return f"pid {record.get('pid')}, started {record.get('started')}"
-
-
-def judge_record(record: dict) -> Verdict:
-    host = record.get("host")
-    if host != hostname():
-        return Verdict("held", f"its run is on host {host} ({holder(record)}) and may still be live there")
-    if record.get("boot_id") != boot_id():
-        booted = boot_time()
-        if booted is not None and booted > float(record.get("started_epoch", float("inf"))):
-            return Verdict("release", f"its run ({holder(record)}) died when this host restarted")
-        return Verdict("held", f"its run is on a host named {host} with another boot id ({holder(record)}): "
-                               "another machine of this name, which may still run it")
+    if not record or record.get("locks") != locks:
+        return Verdict("held", "no make run recorded taking it (a run started by hand, maybe on another host)")
+    holder = f"pid {record.get('pid')} on {record.get('host')}, started {record.get('started')}"
+    if record.get("host") != socket.gethostname() or record.get("boot_id") != boot_id():
+        return Verdict("held", f"its run ({holder}) ran on another host, or before this host's last boot, "
+                               "and may still be live there")
     pid = record.get("pid")
     start = process_start(pid) if isinstance(pid, int) else None
     if start is not None and start == record.get("pid_start"):
-        return Verdict("live", f"its run ({holder(record)}) is alive on this host; its lock stays")
-    return Verdict("release", f"its run ({holder(record)}) is gone from this host")
-
-
-def judge_logs(directory: Path, locks: dict[str, int]) -> Verdict:
-    taken = min(locks.values()) / 1e9
-    stamp = datetime.datetime.fromtimestamp(taken).astimezone().isoformat(timespec="seconds")
-    logs = []
-    for log in (directory / LOGS).glob("*.snakemake.log"):
-        try:
-            if log.stat().st_mtime >= taken - LOG_MARGIN_S:
-                logs.append(log)
-        except OSError:
-            continue
-    if not logs:
-        return Verdict("held", f"the lock (taken {stamp}) has no record of its run and no Snakemake log "
-                               "since then names its host: it may be live on another host")
-    hosts = {log_host(log) for log in logs}
-    if hosts == {hostname()}:
-        return Verdict("release", f"no record, and every Snakemake log since the lock was taken ({stamp}, "
-                                  f"{len(logs)} log(s)) is of this host, where no Snakemake runs")
-    named = ", ".join(sorted(h for h in hosts if h)) or "none"
-    return Verdict("held", f"the lock (taken {stamp}) has no record of its run, and the Snakemake logs since "
-                           f"then name the host(s) {named}" + (" (and one without a header)" if None in hosts else "")
-                   + ": it may be live on another host")
-
-
-def snakemake_command() -> str:
-    exe = Path(sys.executable).parent / "snakemake"
-    try:
-        return str(exe.relative_to(Path.cwd()))
-    except ValueError:
-        return str(exe)
+        return Verdict("held", f"its run ({holder}) is alive")
+    return Verdict("release", f"its run ({holder}) is gone from this host")
 
 
 def unlock(directory: Path, configfiles: list[str]) -> subprocess.CompletedProcess:
     cmd = [sys.executable, "-m", "snakemake", "--unlock", "--snakefile", str(ROOT / "Snakefile"),
-           "--directory", str(directory)]
-    if configfiles:
-        cmd += ["--configfile", *configfiles]
+           "--directory", str(directory)] + (["--configfile", *configfiles] if configfiles else [])
     return subprocess.run(cmd, capture_output=True, text=True)
 
 
@@ -256,75 +112,66 @@ def recover(directory: Path, configfiles: list[str]) -> int:
     verdict = judge(directory)
     if verdict.action == "free":
         return 0
-    if verdict.action == "live":
-        print(f"unlock_if_idle: {verdict.reason}", file=sys.stderr)
-        return 0
     if verdict.action == "held":
-        by_hand = [snakemake_command(), "--unlock"]
+        exe = Path(sys.executable).parent / "snakemake"
+        by_hand = [str(exe.relative_to(Path.cwd()) if exe.is_relative_to(Path.cwd()) else exe), "--unlock"]
         if directory != Path.cwd().resolve():
             by_hand += ["--snakefile", str(ROOT / "Snakefile"), "--directory", str(directory)]
-        by_hand = " ".join(by_hand + (["--configfile", *configfiles] if configfiles else []))
+        by_hand += ["--configfile", *configfiles] if configfiles else []
         print(f"unlock_if_idle: the Snakemake lock of {directory} stays: {verdict.reason}; "
-              f"if that run really is dead, unlock by hand: {by_hand}", file=sys.stderr)
+              f"if that run really is dead, unlock by hand: {' '.join(by_hand)}", file=sys.stderr)
         return 1
     run = unlock(directory, configfiles)
     if run.returncode != 0:
         print(f"unlock_if_idle: snakemake --unlock failed: {run.stderr.strip().splitlines()[-1:]}", file=sys.stderr)
         return run.returncode
-    remove_record(directory)
+    (directory / RECORD).unlink(missing_ok=True)
     print(f"unlock_if_idle: removed the stale Snakemake lock of {directory}: {verdict.reason}", file=sys.stderr)
     return 0
 
 
-# ------------------------------------------------------------------------------- recording
 def run_recorded(directory: Path, command: list[str]) -> int:
     """Run COMMAND (Snakemake) in DIRECTORY and record it as the holder of the lock it takes."""
     (directory / ".snakemake").mkdir(exist_ok=True)
     before = lock_files(directory)
     previous = read_record(directory)
-    # another run's record whose lock is still there: leave it, that run may be live
+    # a record whose lock files are all still there is another run's, maybe live: left as it is
     ours = not (previous and previous.get("locks")
                 and all(before.get(n) == m for n, m in previous["locks"].items()))
     started = time.time()
     child = subprocess.Popen(command, cwd=directory)
-    # Ctrl-C and a hangup reach Snakemake from the terminal itself (same process group): a second
-    # signal from here would cut its cleanup short. A SIGTERM (make's, on its own interrupt) is passed on.
+    # Ctrl-C and a hangup reach Snakemake from the terminal (same process group); a second signal
+    # from here would cut its cleanup short. A SIGTERM (make's, on its own interrupt) is passed on.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGHUP, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, lambda *_: child.send_signal(signal.SIGTERM))
-    record = {
-        "host": hostname(), "boot_id": boot_id(), "pid": child.pid, "pid_start": process_start(child.pid),
-        "started": datetime.datetime.fromtimestamp(started).astimezone().isoformat(timespec="seconds"),
-        "started_epoch": started, "directory": str(directory), "command": command,
-    }
+    record = {"host": socket.gethostname(), "boot_id": boot_id(), "pid": child.pid,
+              "pid_start": process_start(child.pid), "command": command,
+              "started": datetime.datetime.fromtimestamp(started).astimezone().isoformat(timespec="seconds")}
     if ours:
         write_record(directory, record)
 
     def taken() -> dict[str, int]:
         return {n: m for n, m in lock_files(directory).items() if before.get(n) != m}
 
+    locks: dict[str, int] = {}
     seen: dict[str, int] = {}
-    while ours and "locks" not in record:
-        try:
-            child.wait(timeout=POLL_S)
-            break
-        except subprocess.TimeoutExpired:
-            pass
+    while ours and child.poll() is None:
         now = taken()
         if now and now == seen:         # the same new lock files twice in a row: Snakemake's lock
-            record["locks"] = now
-            write_record(directory, record)
+            locks = now
+            write_record(directory, record | {"locks": locks})
+            break
         seen = now
+        time.sleep(POLL_S)
     rc = child.wait()
     if ours:
-        if "locks" not in record and taken():   # locked and died between two looks
-            record["locks"] = taken()
-            write_record(directory, record)
-        current = read_record(directory)
+        if not locks and taken():       # locked and died between two looks
+            locks = taken()
+            write_record(directory, record | {"locks": locks})
         left = lock_files(directory)
-        if (current or {}).get("pid") == child.pid and not any(
-                left.get(n) == m for n, m in record.get("locks", {}).items()):
-            remove_record(directory)    # ended and its lock is gone: nothing to recover
+        if not any(left.get(n) == m for n, m in locks.items()) and (read_record(directory) or {}).get("pid") == child.pid:
+            (directory / RECORD).unlink()   # ended and its lock is gone: nothing to recover
     if rc != 0:
         for line in failed_jobs(directory, started):
             print(f"unlock_if_idle: {line}", file=sys.stderr)
@@ -332,8 +179,7 @@ def run_recorded(directory: Path, command: list[str]) -> int:
 
 
 def failed_jobs(directory: Path, started: float) -> list[str]:
-    """The jobs that failed in the run started at STARTED, from its Snakemake log, one line: with
-    keep-going, Snakemake names each failure when it happens, possibly hours before its end."""
+    """The jobs that failed in the run started at STARTED, read from its Snakemake log, as one line."""
     first = datetime.datetime.fromtimestamp(started).isoformat().replace(":", "")
     logs = sorted(log for log in (directory / LOGS).glob("*.snakemake.log") if log.name >= first)
     if not logs:
@@ -350,8 +196,8 @@ def failed_jobs(directory: Path, started: float) -> list[str]:
             failed[job] = f"rule {rule} (jobid {job}, log {line[9:].split(' (check')[0]})"
         elif line.startswith("Finished jobid: "):   # a retry that succeeded
             failed.pop(line.split()[2], None)
-        if not line.startswith("    "):
-            rule = rule if line.startswith("Error in rule ") else None
+        if not line.startswith(("    ", "Error in rule ")):
+            rule = None
     if not failed:
         return []
     return [f"{len(failed)} job(s) failed: " + "; ".join(failed.values()) + f" (Snakemake's log: {logs[0]})"]

@@ -130,11 +130,9 @@ def lock(directory: Path) -> dict:
 
 
 def record(directory: Path, pid: int, **fields) -> dict:
-    started = time.time() - 60
     rec = {"host": socket.gethostname(), "boot_id": unlock_if_idle.boot_id(), "pid": pid,
            "pid_start": unlock_if_idle.process_start(pid), "started": "2026-01-01T00:00:00+00:00",
-           "started_epoch": started, "directory": str(directory), "command": ["snakemake"],
-           "locks": unlock_if_idle.lock_files(directory)} | fields
+           "command": ["snakemake"], "locks": unlock_if_idle.lock_files(directory)} | fields
     (directory / ".snakemake/modexp-run.json").write_text(json.dumps(rec))
     return rec
 
@@ -192,16 +190,16 @@ def test_dead_pid_on_this_host_is_released(tmp_path, unlocks, capsys):
     assert "is gone from this host" in capsys.readouterr().err
 
 
-def test_live_pid_is_kept(tmp_path, unlocks):
+def test_live_pid_is_kept(tmp_path, unlocks, capsys):
     locks = lock(tmp_path)
     holder = subprocess.Popen(["sleep", "30"])
     try:
         record(tmp_path, holder.pid)
-        assert unlock_if_idle.judge(tmp_path).action == "live"
-        assert unlock_if_idle.main(["--directory", str(tmp_path)]) == 0
+        assert unlock_if_idle.main(["--directory", str(tmp_path)]) == 1
     finally:
         holder.kill()
         holder.wait()
+    assert f"pid {holder.pid} on {socket.gethostname()}" in capsys.readouterr().err
     assert not unlocks and unlock_if_idle.lock_files(tmp_path) == locks
 
 
@@ -211,34 +209,26 @@ def test_a_reused_pid_is_not_the_holder(tmp_path):
     assert unlock_if_idle.judge(tmp_path).action == "release"
 
 
-def test_a_restart_of_this_host_since_the_run_started_frees_its_lock(tmp_path):
+def test_a_record_of_another_boot_is_kept(tmp_path):
+    """Another boot id under this host's name: a restart of this host, or another machine of the
+    same name over a shared filesystem, which may still run it. Only a person can tell."""
     lock(tmp_path)
-    record(tmp_path, os.getpid(), boot_id="another-boot", started_epoch=0.0)
-    assert unlock_if_idle.judge(tmp_path).action == "release"
-    record(tmp_path, os.getpid(), boot_id="another-boot", started_epoch=time.time() + 3600)  # a namesake machine
+    record(tmp_path, dead_pid(), boot_id="another-boot")
     assert unlock_if_idle.judge(tmp_path).action == "held"
 
 
-def test_no_record_released_only_when_the_logs_since_the_lock_are_all_of_this_host(tmp_path, unlocks):
-    lock(tmp_path)
-    assert unlock_if_idle.judge(tmp_path).action == "held"          # no log: unknown holder
-    snakemake_log(tmp_path, socket.gethostname())
-    assert unlock_if_idle.judge(tmp_path).action == "release"
-    other = snakemake_log(tmp_path, "login2", name="2026-01-01T000100.000000")
-    assert unlock_if_idle.judge(tmp_path).action == "held"
-    assert unlock_if_idle.main(["--directory", str(tmp_path)]) == 1 and not unlocks
-    old = time.time() - 3600 * 24
-    os.utime(other, (old, old))      # written long before the lock: another, older run's
-    assert unlock_if_idle.judge(tmp_path).action == "release"
-    snakemake_log(tmp_path, None, name="2026-01-01T000200.000000")  # no header: unknown
-    assert unlock_if_idle.judge(tmp_path).action == "held"
+def test_a_lock_without_a_record_is_kept(tmp_path, unlocks, capsys):
+    """A run started by hand records nothing: its lock is left to Snakemake and the user."""
+    locks = lock(tmp_path)
+    assert unlock_if_idle.main(["--directory", str(tmp_path)]) == 1
+    assert "started by hand" in capsys.readouterr().err
+    assert not unlocks and unlock_if_idle.lock_files(tmp_path) == locks
 
 
 def test_a_record_of_an_older_lock_proves_nothing(tmp_path):
-    """A killed make run's record stays; a later run by hand on another host took a new lock."""
+    """A killed make run's record stays; a later run by hand, maybe on another host, took a new lock."""
     lock(tmp_path)
     record(tmp_path, dead_pid(), locks={"0.input.lock": 1, "0.output.lock": 2})
-    snakemake_log(tmp_path, "login2")
     assert unlock_if_idle.judge(tmp_path).action == "held"
 
 
@@ -285,7 +275,7 @@ def test_a_killed_run_leaves_a_record_that_frees_its_lock(tmp_path):
     assert run.returncode == 128 + signal.SIGKILL
     rec = unlock_if_idle.read_record(tmp_path)
     assert rec["pid"] == json.loads(run.stdout)["pid"]
-    assert unlock_if_idle.describes(rec, unlock_if_idle.lock_files(tmp_path))
+    assert rec["locks"] == unlock_if_idle.lock_files(tmp_path)
     assert unlock_if_idle.judge(tmp_path).action == "release"
 
 

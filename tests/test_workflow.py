@@ -115,34 +115,36 @@ def test_every_result_file_is_byte_identical_at_any_thread_count(smoke_study, tm
 
 
 def test_a_killed_run_leaves_a_lock_that_the_makefile_step_removes(tmp_path):
-    """After SIGKILL the next run stops with a LockException; scripts/unlock_if_idle.py (which the
-    Makefile targets run first) removes the lock, since no Snakemake runs there, and leaves a live one."""
+    """A make run (Snakemake under scripts/unlock_if_idle.py --run) SIGKILLed with its wrapper, as
+    by the OOM killer: the next Snakemake stops with a LockException; the Makefile's step before
+    each run keeps the lock while that run lives and removes it once it is dead."""
     import os
     import signal
     import time
 
+    script = [sys.executable, str(ROOT / "scripts/unlock_if_idle.py"), "--directory", str(tmp_path)]
     cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path),
            "--configfile", str(ROOT / "config/smoke.yaml"), "--cores", "1"]
-    study = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-    locks = tmp_path / ".snakemake/locks"
-    unlock = [sys.executable, str(ROOT / "scripts/unlock_if_idle.py"), "--directory", str(tmp_path),
-              str(ROOT / "config/smoke.yaml")]
+    study = subprocess.Popen(script + ["--run"] + cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                             start_new_session=True)
+    record = tmp_path / ".snakemake/modexp-run.json"
+    unlock = script + [str(ROOT / "config/smoke.yaml")]
     try:
         for _ in range(600):
-            if locks.is_dir() and any(locks.iterdir()):
+            if record.exists() and "locks" in record.read_text():
                 break
             time.sleep(0.1)
-        assert any(locks.iterdir())
+        assert "locks" in record.read_text()
         live = subprocess.run(unlock, capture_output=True, text=True, cwd=ROOT)
-        assert "its lock stays" in live.stderr and any(locks.iterdir())
+        assert live.returncode == 1 and "is alive" in live.stderr
     finally:
         os.killpg(study.pid, signal.SIGKILL)
         study.wait()
-    target = ["results/models/quadropod.xml"]
-    assert "LockException" in (subprocess.run(cmd + target, capture_output=True, text=True, cwd=ROOT).stderr)
+    target = ["models"]         # a rule name: the robot models and scenes, seconds
+    assert "LockException" in (subprocess.run(cmd[:3] + target + cmd[3:], capture_output=True, text=True, cwd=ROOT).stderr)
     run = subprocess.run(unlock, capture_output=True, text=True, cwd=ROOT)
-    assert run.returncode == 0 and "removed the stale Snakemake lock" in run.stderr
-    assert subprocess.run(cmd + target, capture_output=True, text=True, cwd=ROOT).returncode == 0
+    assert run.returncode == 0 and "removed the stale Snakemake lock" in run.stderr, run.stderr
+    assert subprocess.run(cmd[:3] + target + cmd[3:], capture_output=True, text=True, cwd=ROOT).returncode == 0
 
 
 def test_the_budget_extension_changes_nothing_defined_at_k_max(smoke_study, tmp_path):
