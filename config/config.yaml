@@ -147,3 +147,24 @@ reality:
     delay: 0.03                 # s; command latency of a servo bus at ~30 Hz
     control_noise: 0.02         # rad; servo deadband and quantisation (~1 degree)
     measurement_noise: 0.01     # m; a camera localisation system's error on the position
+
+# Fig. 13 (Sec. V): RRT-MP plans executed on the physical robots of Fig. 12 (the `reality`
+# spreads above), open loop and with replanning after each primitive, as the gap grows.
+fig13:
+  gaps: [1, 2, 4]               # the reality spreads (and the localisation's noise) times 1, 2, 4: Fig. 12 found gap 1 small (<= 2 % lost)
+  modes: [open_loop, replanning]
+  runs: 20                      # paper: 20 runs per case; run i in the scene is the evaluation's run i (the same plan)
+  robots: 3                     # physical robots per robot, as Fig. 12's reality.seeds; run i on robot i mod 3
+  heading_noise: 2.0            # degrees at gap 1; a camera localisation system with ~1 cm on the position has ~1-2 degrees on the heading
+  max_primitives: 30            # replanning gives up after 30 primitives (60 s at tau 2 s); a plan to the goal is 4-8
+  cases:                        # in the study's scene (behind the wall), with the study's primitives
+    - {robot: quadropod, strategy: r, broken: none}   # the healthy robots with their predefined primitives
+    - {robot: lizard, strategy: r, broken: none}
+    - {robot: quadropod, strategy: a, broken: 2-6}    # Fig. 8's example, two broken modules
+    - {robot: quadropod, strategy: m, broken: 2-6}
+    - {robot: lizard, strategy: a, broken: 3-7}       # Fig. 11's Lizard row, two broken modules
+    - {robot: lizard, strategy: m, broken: 3-7}
+  task:                         # the paper's hardware run: the Quadropod, its four primitives, ~2 m on the open floor
+    robot: quadropod
+    goal: {x: 20.0, y: 0.0}     # module sizes: 2 m at module.size 0.1 m, straight ahead (the paper gives only the distance)
+    bounds: {x: [0.0, 24.0], y: [-10.0, 10.0]}   # start to just past the goal, as the scene's bounds

@@ -22,3 +22,10 @@ render:
   fps: 10
   hold: 0.5
   gif: {width: 192, fps: 5}
+fig13:                          # one scene case and the task, 2 runs on 2 robots, two gap sizes
+  gaps: [1, 4]
+  runs: 2
+  robots: 2
+  max_primitives: 3
+  cases:
+    - {robot: quadropod, strategy: m, broken: "1"}

@@ -13,7 +13,6 @@ import argparse
 from collections import Counter
 from pathlib import Path
 
-import mujoco
 import numpy as np
 import pandas as pd
 
@@ -21,24 +20,9 @@ from modexp.config import load
 from modexp.failure import Failure
 from modexp.primitive import Learner, parameters
 from modexp.io import read_json
-from modexp.simulation import REASONS, STATE
+from modexp.simulation import REASONS
 
 REPEATS = 3
-
-
-def upright(learner: Learner, states: np.ndarray) -> np.ndarray:
-    """Per state, the robot's mean uprightness: over its bodies, the height of the axis that
-    points up at rest (1 upright, -1 upside down). The planner's "turned over" looks at the
-    pivot alone, the body the paper's robots are built around."""
-    model, data = learner.sim.model, mujoco.MjData(learner.sim.model)
-
-    def rotations(state):
-        mujoco.mj_setState(model, data, state, STATE)
-        mujoco.mj_kinematics(model, data)
-        return data.xmat[1:].reshape(-1, 3, 3).copy()
-
-    rest = rotations(learner.start)
-    return np.array([np.einsum("bi,bi->b", rotations(state)[:, 2, :], rest[:, 2, :]).mean() for state in states])
 
 
 def chains(learner: Learner, x: np.ndarray) -> dict:
@@ -58,7 +42,7 @@ def chains(learner: Learner, x: np.ndarray) -> dict:
         alive &= outcome.feasible
         state = outcome.end_state
     failed = ~second.feasible
-    flipped = (upright(learner, second.end_state[failed]) < 0).sum() if failed.any() else 0
+    flipped = (learner.sim.upright(second.end_state[failed], learner.start) < 0).sum() if failed.any() else 0
     return {"from_rest": len(ok) / k, "two_step": second.feasible.mean() if pairs else 0.0,
             "repeated": alive.mean(), "turned_over": reasons["turned over"], "diverged": reasons["diverged"],
             "robot_flipped": flipped / max(failed.sum(), 1)}

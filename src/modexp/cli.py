@@ -193,6 +193,11 @@ def cmd_figure(args) -> None:
     elif args.name == "fig12":
         figures.fig12_reality(read_table(args.table, ["run", "seed", "iteration", "evaluations", "robot_minutes",
                                                       "best_cm"]), args.out)
+    elif args.name == "fig13":
+        if len(args.details) != 1:
+            raise ValueError("fig13 needs one --details file, the paths JSON of `modexp fig13`")
+        figures.fig13_execution(read_table(args.table, ["case", "gap", "mode", "success", "planned_success"]),
+                                read_json(args.details[0]), args.out)
     elif args.name == "survival":
         figures.survival(read_table(args.table, ["robot", "level", "strategy", "k", "percent", "low", "high"]),
                          _settings(args.settings)["rrt"]["k_max"], args.out)
@@ -262,6 +267,36 @@ def cmd_realitygap(args) -> None:
     table = experiment(load_robot(args.robot), settings, args.threads)
     with atomic_path(args.out) as tmp:
         table.to_csv(tmp, index=False, float_format="%.6g")
+
+
+def cmd_fig13(args) -> None:
+    """Fig. 13: the cases' plans on the physical robots; every output is written once all ran."""
+    from .config import KIND
+    from .fig13 import cases, experiment
+    from .io import InputError, atomic_path, read_json, write_json
+
+    _logging()
+    settings = _settings(args.settings)
+    found = cases(settings)
+    if not len(args.models) == len(args.primitives) == len(found):
+        raise ValueError(f"--models names {len(args.models)} and --primitives {len(args.primitives)} files for"
+                         f" {len(found)} cases (fig13.cases and the task, in that order)")
+    inputs = []
+    for case, model, path in zip(found, args.models, args.primitives):
+        if not Path(model).is_file():
+            raise OSError(f"{model}: no such model file")
+        primitives = read_json(path, "primitives")
+        made = (primitives.get("robot"), primitives.get("kind"), primitives.get("failure"))
+        wanted = (case.robot, KIND[case.strategy], "none" if case.strategy == "r" else case.broken)
+        if made != wanted:
+            raise InputError(f"{path}: primitives {made[1]} of {made[0]} with failure {made[2]}; case {case.name}"
+                             f" plans with {wanted[1]} of {wanted[0]} with failure {wanted[2]}")
+        inputs.append((case, model, primitives))
+    runs, table, paths, timing = experiment(inputs, settings, args.threads)
+    for frame, out in ((table, args.out), (runs, args.runs), (timing, args.planning)):
+        with atomic_path(out) as tmp:
+            frame.to_csv(tmp, index=False, float_format="%.6g")
+    write_json(args.paths, paths)
 
 
 def _render_settings(args) -> dict:
@@ -367,6 +402,19 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--supplement", action="store_true",
                    help="the supplement's long run instead: reality.supplement trials, synchronous")
     p.set_defaults(func=cmd_realitygap)
+    p = sub.add_parser("fig13", help="Fig. 13: RRT-MP plans on the physical robots, open loop and with replanning")
+    p.add_argument("--settings", required=True,
+                   help="JSON: seed, module, physics, cpg, primitives, rrt, scene, reality, fig13 sections")
+    p.add_argument("--models", nargs="+", required=True,
+                   help="per case (fig13.cases, then the task) its MJCF: the scene's, the open floor's for the task")
+    p.add_argument("--primitives", nargs="+", required=True, help="per case the primitives JSON its strategy plans with")
+    p.add_argument("--threads", type=int, default=1, help="rollout threads")
+    p.add_argument("--out", required=True, help="output CSV, one row per case, gap and mode (results/tables/fig13.csv)")
+    p.add_argument("--runs", required=True, help="output CSV, one row per run (results/tables/fig13_runs.csv)")
+    p.add_argument("--paths", required=True, help="output JSON: planned and executed paths (results/tables/fig13_paths.json)")
+    p.add_argument("--planning", required=True,
+                   help="output CSV of the planning's wall time, machine-dependent (results/benchmarks/fig13_planning.csv)")
+    p.set_defaults(func=cmd_fig13)
     p = sub.add_parser("config", help="check config overlays as the workflow would read them (run in the workflow's root)")
     p.add_argument("files", nargs="*", help="overlays on config/config.yaml, in Snakemake's --configfile order")
     p.set_defaults(func=cmd_config)
@@ -416,7 +464,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--figure", required=True, help="output PNG (a PDF is written beside it)")
     p.set_defaults(func=cmd_morphology)
     p = sub.add_parser("figure", help="one of the paper's figures")
-    p.add_argument("name", choices=["fig07", "fig08", "fig09", "fig10", "fig10_budget", "fig11", "fig12", "convergence",
+    p.add_argument("name", choices=["fig07", "fig08", "fig09", "fig10", "fig10_budget", "fig11", "fig12", "fig13", "convergence",
                                           "survival", "hull"])
     p.add_argument("--out", required=True, help="output PNG (a PDF is written beside it)")
     p.add_argument("--robots", nargs="*", default=[], help="robot files (fig07, fig11)")
@@ -424,11 +472,11 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--primitives", nargs="*", default=[],
                    help="fig11: per robot, the predefined, executed r, adapted and task-based JSONs;"
                         " convergence: predefined, adapted and task-based JSONs")
-    p.add_argument("--details", nargs="*", default=[], help="fig08: the trials JSONs of r, a and m")
+    p.add_argument("--details", nargs="*", default=[], help="fig08: the trials JSONs of r, a and m; fig13: its paths JSON")
     p.add_argument("--robot", help="fig08: robot name")
     p.add_argument("--broken", help="fig08: failure set")
     p.add_argument("--settings", default="{}", help="fig08: JSON with the scene and rrt sections; fig10_budget, survival: rrt")
-    p.add_argument("--table", help="fig09: speed.csv; fig10: fig10.csv; fig10_budget: budget.csv; fig12: fig12.csv;"
+    p.add_argument("--table", help="fig09: speed.csv; fig10: fig10.csv; fig10_budget: budget.csv; fig12: fig12.csv; fig13: fig13.csv;"
                                        " survival: survival.csv; hull: hull.csv")
     p.set_defaults(func=cmd_figure)
     return top

@@ -48,18 +48,23 @@ def execute(learner: Learner, primitives_json: dict, failure: Failure) -> list[d
     return learner.describe(names, x, outcome, costs)
 
 
+def run_seed(settings: dict, robot: str, broken: str, strategy: str, *run) -> np.random.SeedSequence:
+    """The seed of an RRT-MP run of a robot, failure set and strategy: rrt.seed draws other runs
+    from the same primitives (fresh seeds for a calibration); null, the study seed."""
+    seed = settings["seed"] if settings["rrt"].get("seed") is None else settings["rrt"]["seed"]
+    return seed_for(seed, robot, broken, strategy, *run)
+
+
 def evaluate(learner: Learner, robot: str, strategy: str, sets) -> list[tuple]:
     """rrt.runs seeded RRT-MP runs on each (failure, primitives JSON) of `sets`, all trees
     grown in lockstep; per set, the trial rows, the plans and run 0's tree."""
     settings = learner.settings
     runs = range(settings["rrt"]["runs"])
-    # rrt.seed draws other runs from the same primitives (fresh seeds for a calibration); null: the study seed
-    seed = settings["seed"] if settings["rrt"].get("seed") is None else settings["rrt"]["seed"]
     jobs, seeds = [], []
     for failure, primitives_json in sets:
         primitives = parameters(primitives_json, learner.m)
         for run in runs:
-            seeds.append(seed_for(seed, robot, failure.name, strategy, run))
+            seeds.append(run_seed(settings, robot, failure.name, strategy, run))
             jobs.append(grow(learner, primitives, failure, np.random.default_rng(seeds[-1])))
     t0 = time.perf_counter()
     results = iter(zip(lockstep.run(learner, jobs), seeds))

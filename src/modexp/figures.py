@@ -372,3 +372,44 @@ def hull_sratio(table, png) -> None:
     axes[0][0].set_ylabel("s-ratio [%]")
     fig.tight_layout()
     save(fig, png)
+
+
+FIG13_SHOWN = 3  # runs whose paths Fig. 13 draws: one on each of the first physical robots
+
+
+def fig13_execution(table, paths: dict, png) -> None:
+    """Fig. 13: for the paper's task (else the first case), planned paths beside the paths
+    executed on the physical robots at the largest gap, open loop and with replanning; and every
+    case's success against the gap's size, the plans' success in simulation at gap 0."""
+    shown = next((name for name in paths if name.startswith("task/")), next(iter(paths)))
+    case, gap = paths[shown], float(table.gap.max())
+    modes = list(dict.fromkeys(table["mode"]))
+    fig, axes = plt.subplots(1, len(modes) + 1, figsize=(4.6 * (len(modes) + 1), 4.2))
+    for ax, mode in zip(axes, modes):
+        _scene(ax, case["scene"], case["d_goal"])
+        runs = [e for e in case["executed"] if e["mode"] == mode and e["gap"] == gap][:FIG13_SHOWN]
+        for colour, executed in zip(PRIMITIVE_COLOURS, runs):
+            planned, path = np.array(case["planned"][executed["run"]]), np.array(executed["path"])
+            ax.plot(planned[:, 0], planned[:, 1], "--", color=colour, lw=1.0)
+            ax.plot(path[:, 0], path[:, 1], "-", color=colour, lw=1.4, label=f"run {executed['run']}")
+            ax.plot(*path[-1], "o", color=colour, ms=4)
+        ax.set_title(f"{shown}, {mode.replace('_', ' ')}, gap x{gap:g}\n(dashed: first plan in simulation)", fontsize=8)
+        ax.set_xlabel("x [module sizes]")
+        ax.set_ylabel("y [module sizes]")
+        ax.legend(fontsize=6, loc="upper left")
+    ax = axes[-1]
+    for k, (name, rows) in enumerate(table.groupby("case", sort=False)):
+        colour = PRIMITIVE_COLOURS[k % len(PRIMITIVE_COLOURS)]
+        for mode, style in (("open_loop", "--"), ("replanning", "-")):
+            sub = rows[rows["mode"] == mode]
+            if not sub.empty:
+                ax.plot(sub.gap, sub.success, style, marker="o", ms=3, color=colour,
+                        label=f"{name} {mode.replace('_', ' ')}")
+        ax.plot(0, rows.planned_success.iloc[0], "s", color=colour, ms=5, mfc="none")
+    ax.set_xlabel("reality gap (x the spreads; 0: in simulation)")
+    ax.set_ylabel("success [% of runs]")
+    ax.set_ylim(-3, 103)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=5, loc="lower left")
+    fig.tight_layout()
+    save(fig, png)

@@ -63,6 +63,21 @@ def perturbed(model: mujoco.MjModel, perturbation: dict, rng: np.random.Generato
     return physical
 
 
+def servo_commands(learner: Learner, controls: np.ndarray, perturbation: dict, rng: np.random.Generator,
+                   pending: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """What a physical robot's servos act on, given the commands sent (batch, steps, m): each
+    `delay` late, so the first steps act on `pending` (the commands sent before and not yet
+    acted on; at the start none, the servos hold 0), and with command noise. Returns them and
+    the commands left pending at the end (what the next primitive's first steps act on)."""
+    delay = int(round(perturbation["delay"] / learner.sim.model.opt.timestep))
+    pending = np.zeros_like(controls[:, :delay]) if pending is None else pending
+    stream = np.concatenate([pending, controls], axis=1)
+    steps = controls.shape[1]
+    acted = stream[:, :steps]
+    noise = perturbation["control_noise"] * rng.standard_normal(acted.shape)
+    return np.clip(acted + noise, -learner.limit, learner.limit), stream[:, steps:]
+
+
 @dataclass
 class TravelledDistance:
     """The cost of Fig. 12 on one robot, nominal or physical: the distance its pivot travels in
@@ -75,12 +90,7 @@ class TravelledDistance:
     def distance(self, x: np.ndarray) -> np.ndarray:
         controls = self.learner.controls(x)
         if self.perturbation is not None:
-            delay = int(round(self.perturbation["delay"] / self.learner.sim.model.opt.timestep))
-            if delay:  # the servos act on commands `delay` late; before the first, they hold 0
-                controls = np.concatenate([np.zeros_like(controls[:, :delay]), controls[:, :-delay]], axis=1)
-            limit = self.learner.limit
-            controls = np.clip(controls + self.perturbation["control_noise"] * self.rng.standard_normal(controls.shape),
-                               -limit, limit)
+            controls, _ = servo_commands(self.learner, controls, self.perturbation, self.rng)
         outcome = self.learner.sim.run(self.learner.start, controls, Failure())
         travelled = np.linalg.norm(outcome.pivot[:, -1, :2] - outcome.pivot[:, 0, :2], axis=1) * CM
         if self.perturbation is not None:  # the localisation system's error

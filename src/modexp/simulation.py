@@ -37,6 +37,8 @@ class Outcome:
     heading: np.ndarray  # (batch,) pivot yaw at the end, rad
     joints: np.ndarray  # (batch, steps + 1, m) joint angles in module order, rad
     reason: np.ndarray  # (batch,) FEASIBLE or why not
+    touched: np.ndarray  # (batch,) some module touched an obstacle, whatever `reason` says (a robot that
+    #   turned over may have touched it too)
     states: np.ndarray  # (batch, steps + 1, nstate) full physics state at every step, start included
 
     @property
@@ -107,10 +109,29 @@ class Backend:
         up_z = 1.0 - 2.0 * (quat[:, :, 1] ** 2 + quat[:, :, 2] ** 2)
         reason[(up_z < 0).any(axis=1)] = TURNED_OVER
         reason[diverged] = DIVERGED
-        w, x, y, z = (quat[:, -1, k] for k in range(4))
-        heading = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-        return Outcome(end_state=states[:, -1].copy(), pivot=pos, heading=heading,
-                       joints=qpos[:, :, self.joint_qpos], reason=reason, states=states)
+        return Outcome(end_state=states[:, -1].copy(), pivot=pos, heading=yaw(quat[:, -1]),
+                       joints=qpos[:, :, self.joint_qpos], reason=reason, touched=np.asarray(touched, dtype=bool),
+                       states=states)
+
+    def upright(self, states: np.ndarray, rest: np.ndarray) -> np.ndarray:
+        """Per full physics state, the robot's mean uprightness: over its bodies, the height of
+        the axis that points up in `rest` (1 upright, -1 upside down). "Turned over" of a
+        rollout looks at the pivot alone; this is the robot as a whole."""
+        data = mujoco.MjData(self.model)
+
+        def rotations(state):
+            mujoco.mj_setState(self.model, data, state, STATE)
+            mujoco.mj_kinematics(self.model, data)
+            return data.xmat[1:].reshape(-1, 3, 3).copy()
+
+        up = rotations(rest)[:, 2, :]
+        return np.array([np.einsum("bi,bi->b", rotations(state)[:, 2, :], up).mean() for state in np.atleast_2d(states)])
+
+
+def yaw(quat: np.ndarray) -> np.ndarray:
+    """The heading (rad) of orientations given as quaternions (w, x, y, z) along the last axis."""
+    w, x, y, z = (quat[..., k] for k in range(4))
+    return np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
 
 
 class Simulator(Backend):

@@ -299,4 +299,54 @@ properties:
           measurement_noise: {type: number, minimum: 0, default: 0.01, description: "localisation noise (m): a camera localisation system's error on the position"}
         default: {}
     default: {}
+  fig13:
+    description: "Fig. 13 (Sec. V): RRT-MP plans executed on the physical robots of Fig. 12 (reality), open loop and with replanning, against the size of the reality gap (modexp.fig13)"
+    type: object
+    additionalProperties: false
+    properties:
+      gaps: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1, default: [1, 2, 4], description: "sizes of the reality gap: reality.perturbation's spreads, the control delay and the localisation's noise (with fig13.heading_noise) times each; 1 is Fig. 12's physical robot"}
+      modes: {type: array, items: {enum: [open_loop, replanning]}, minItems: 1, uniqueItems: true, default: [open_loop, replanning], description: "open_loop: the plan made in simulation runs primitive after primitive on the robot; replanning: after each primitive RRT-MP plans again from the measured pose"}
+      runs: {type: integer, minimum: 1, default: 20, description: "runs per case, gap size and mode (paper: 20 per failure set and strategy); run i is the evaluation's run i in the study's scene"}
+      robots: {type: integer, minimum: 1, default: 3, description: "physical robots per robot and scene, drawn as Fig. 12 draws them (one seed a robot); run i runs on robot i mod robots"}
+      heading_noise: {type: number, minimum: 0, default: 2.0, description: "degrees; the localisation system's error on the heading at gap 1 (a camera system that finds the position to ~1 cm finds the heading to ~1-2 degrees)"}
+      max_primitives: {type: integer, minimum: 1, default: 30, description: "replanning: the primitives a run may execute before it stops (a plan to the goal is 4-8)"}
+      cases:
+        description: "robot, strategy and failure set of each case, planned in the study's scene with the study's primitives (the rule learns what it needs)"
+        type: array
+        items:
+          type: object
+          additionalProperties: false
+          required: [robot, strategy, broken]
+          properties:
+            robot: {$ref: "#/definitions/name", description: "a robot the study models (robots, gallery)"}
+            strategy: {enum: [r, a, m], description: "which primitives it plans with"}
+            broken: {type: string, description: "failure set name: none, 3, 2-6"}
+        default:
+          - {robot: quadropod, strategy: r, broken: none}
+          - {robot: lizard, strategy: r, broken: none}
+      task:
+        description: "the paper's hardware task (Fig. 13): the robot with its healthy predefined primitives to a goal on the open floor; null: not run"
+        type: [object, "null"]
+        additionalProperties: false
+        required: [robot, goal, bounds]
+        properties:
+          robot: {$ref: "#/definitions/name", default: quadropod, description: "the paper's Quadropod"}
+          goal:
+            description: "the goal from the scene's start, module sizes"
+            type: object
+            additionalProperties: false
+            required: [x, y]
+            properties:
+              x: {type: number, description: "goal x (module sizes; 20 = 2 m at module.size 0.1 m)"}
+              y: {type: number, description: "goal y (module sizes)"}
+          bounds:
+            description: "where RRT-MP draws q_rand on the open floor"
+            type: object
+            additionalProperties: false
+            required: [x, y]
+            properties:
+              x: {$ref: "#/definitions/range", description: "x range of q_rand (module sizes)"}
+              y: {$ref: "#/definitions/range", description: "y range of q_rand (module sizes)"}
+        default: null
+    default: {}
 required: [robots, scene]

@@ -1,0 +1,60 @@
+# Stage 6: Fig. 13 (Sec. V), RRT-MP plans executed on the physical robots of Fig. 12 (modexp.fig13),
+# open loop and with replanning, against the size of the reality gap (config fig13).
+from modexp import fig13 as FIG13
+
+try:
+    FIG13_CASES = FIG13.check(config)
+except ConfigError as err:
+    raise WorkflowError(f"config: {err}")
+FIG13_SETTINGS = ("seed", "module", "physics", "cpg", "primitives", "rrt", "scene", "reality", "fig13")
+
+
+def fig13_inputs(wildcards):
+    """Per case (fig13.cases, the task last) the model it plans in, the scene's (the open
+    floor's for the task), and its strategy's primitives: where the plain study finds them."""
+    return {"models": [STUDIES.path(study.PLAIN, "model" if case.scene == FIG13.TASK else "scene", case.robot)
+                       for case in FIG13_CASES],
+            "primitives": [STUDIES.path(study.PLAIN, "primitives", case.robot, case.broken, case.strategy)
+                           for case in FIG13_CASES]}
+
+
+rule fig13_runs:
+    input:
+        unpack(fig13_inputs),
+    output:
+        table=report("results/tables/fig13.csv", caption=caption("fig13_table"), category="Tables"),
+        runs=report("results/tables/fig13_runs.csv", caption=caption("fig13_runs"), category="Tables"),
+        paths="results/tables/fig13_paths.json",
+        planning="results/benchmarks/fig13_planning.csv",
+    params:
+        settings=lambda wildcards: settings(*FIG13_SETTINGS),
+        code=code_hash("cli:cmd_fig13", package=PACKAGE),
+        software=SOFTWARE,
+    threads: config["threads"]
+    log:
+        "results/logs/fig13.log",
+    benchmark:
+        "results/benchmarks/fig13.tsv"
+    shell:
+        "modexp fig13 --models {input.models} --primitives {input.primitives} --settings {params.settings:q}"
+        " --threads {threads} --out {output.table} --runs {output.runs} --paths {output.paths}"
+        " --planning {output.planning} 2> {log}"
+
+
+rule fig13:
+    input:
+        table="results/tables/fig13.csv",
+        paths="results/tables/fig13_paths.json",
+    output:
+        png=report("results/figures/fig13.png", caption=caption("fig13"), category="Figures"),
+        pdf="results/figures/fig13.pdf",
+    params:
+        code=FIGURE_CODE,
+    log:
+        "results/logs/fig13_figure.log",
+    shell:
+        "modexp figure fig13 --table {input.table} --details {input.paths} --out {output.png} > {log} 2>&1"
+
+
+localrules:
+    fig13,
