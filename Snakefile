@@ -42,6 +42,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/scenarios.smk"
 include: "workflow/rules/morphology.smk"
 include: "workflow/rules/realitygap.smk"
+include: "workflow/rules/fig13.smk"
 include: "workflow/rules/render.smk"
 
 
@@ -91,4 +92,5 @@ rule all:
         "results/study.json",
         rules.figures.input,
         rules.fig12.output.png,
+        rules.fig13.output.png,
         rules.scenarios.input if SCENARIOS else [],
