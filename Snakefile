@@ -32,6 +32,7 @@ include: "workflow/rules/common.smk"
 
 wildcard_constraints:
     root=ROOT,
+    key=f"[0-9a-f]{{{study.KEY_LENGTH}}}",
     robot="[a-z0-9_]+",
     broken="none|[0-9]+(-[0-9]+)*",
 
@@ -53,6 +54,8 @@ report: "workflow/report/workflow.rst"
 # evaluation stages are worth a job of their own.
 localrules:
     all,
+    view,
+    migrate,
     models,
     model,
     scene,
@@ -88,6 +91,7 @@ rule all:
         rules.models.input,
         rules.learn.input,
         rules.trials.input,
+        views(study.PLAIN, ("execute",)),
         rules.tables.input,
         "results/study.json",
         rules.figures.input,

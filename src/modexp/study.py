@@ -3,10 +3,10 @@ the named scenarios of a study, and the outputs scenarios share.
 
 A scenario is the study's config with an overlay merged (config `scenarios`). Each stage of a
 scenario has a key: the hash of the settings it reads, the code it runs, the software that
-runs it and the keys of the stages it reads from (the robot file's bytes for the models). Two
-scenarios whose keys for a stage are equal share its outputs, found here without anything
-declared by hand: a stage's outputs live under the root of the first study that needs them,
-the plain study (results/) first, then the scenarios in the order the config names them.
+runs it and the keys of the stages it reads from (the robot file's bytes for the models). A
+stage's outputs live in the store under their key, results/store/{key}/, so whether a result
+exists depends on what produced it alone, never on the order, names or presence of the
+scenarios; each study's folder shows its stored files as links (`view`, docs/outputs.md).
 """
 
 from __future__ import annotations
@@ -24,6 +24,8 @@ from .config import (ConfigError, KIND, check, follow_robots, merge, resolve_rob
 from .morphology import FOLDER
 
 PLAIN = "results/"
+STORE = "results/store/"
+KEY_LENGTH = 16  # hex digits of the sha256 that name a key's folder
 SCENARIO_ROOT = "results/scenarios/"
 NAME = re.compile(r"[A-Za-z0-9_-]+")
 MODEL_PHYSICS = ("timestep", "integrator", "cone", "friction")  # the model file is the same on either backend
@@ -75,10 +77,16 @@ def stage_settings(config: dict, stage: str) -> str:
     return settings(config, STAGES[stage].sections, STAGES[stage].parts)
 
 
-def software(config: dict) -> str:
+# what the simulating stages compute with: the physics, the arrays, the hull of strategy m's cost
+# (scipy) and the model's parts (dm_control's mjcf)
+SOFTWARE = ("mujoco", "numpy", "scipy", "dm_control")
+LEGACY_SOFTWARE = ("mujoco", "numpy")  # what the layout before the store recorded (migrate checks it)
+
+
+def software(config: dict, names=SOFTWARE) -> str:
     """The versions of the packages whose numbers a simulating stage's results depend on: a
-    new MuJoCo or numpy reruns them (a rule's param), and the results record them."""
-    names = ["mujoco", "numpy"] + (["mujoco-warp", "warp-lang"] if config["physics"]["backend"] == "warp" else [])
+    new one reruns them (a rule's param, and part of the stage's key), and the results record them."""
+    names = [*names] + (["mujoco-warp", "warp-lang"] if config["physics"]["backend"] == "warp" else [])
     versions = {}
     for name in names:
         try:
@@ -162,14 +170,22 @@ PATHS = {
 }
 
 
+RUNS = ("evaluate", "execute")  # stages with a key per strategy
+
+
+def stored(key: str, stage: str, robot: str, broken: str = "none", strategy: str | None = None) -> str:
+    """A stage's output in the store: its key's folder, then the path it has in a study's folder."""
+    return f"{STORE}{key}/" + PATHS[stage].format(root="", robot=robot, broken=broken, strategy=strategy)
+
+
 class Studies:
-    """The plain study and its scenarios, with each stage's key and the root that holds its outputs."""
+    """The plain study and its scenarios, with each stage's key, which names its outputs' place in the store."""
 
     def __init__(self, configs: dict[str, dict], code: dict[str, str]):
         self.configs = configs
         self.code = code  # a stage's code hash by its command
         self._keys: dict = {}
-        self._holder: dict = {}
+        self._roots: dict = {}  # a key's folder name: a study with that key (any: they compute the same)
 
     def key(self, root: str, stage: str, robot: str, strategy: str | None = None) -> str:
         """The hash of all a stage's outputs of one robot depend on (per strategy for the runs)."""
@@ -186,26 +202,85 @@ class Studies:
                     parts[up] = self.key(root, KIND[strategy], robot)
                 else:
                     parts[up] = self.key(root, up, robot)
-            self._keys[memo] = hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()
+            key = hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()[:KEY_LENGTH]
+            self._keys[memo] = key
+            self._roots.setdefault(key, root)
         return self._keys[memo]
 
-    def holder(self, root: str, stage: str, robot: str, strategy: str | None = None) -> str:
-        """The first study (plain first) whose key for the stage equals `root`'s: it holds the outputs."""
-        memo = (root, stage, robot, strategy)
-        if memo not in self._holder:
-            mine = self.key(root, stage, robot, strategy)
-            self._holder[memo] = next(other for other in self.configs
-                                      if _has(self.configs[other], robot)
-                                      and self.key(other, stage, robot, strategy) == mine)
-        return self._holder[memo]
-
     def path(self, root: str, stage: str, robot: str, broken: str = "none", strategy: str | None = None) -> str:
-        """Where `root`'s study finds a stage's output for a robot (and failure set, strategy)."""
+        """Where `root`'s study finds a stage's output for a robot (and failure set, strategy): the store."""
         if stage == "primitives":  # the file a strategy plans with
             stage = KIND[strategy]
             strategy = None
-        holder = self.holder(root, stage, robot, strategy if stage in ("evaluate", "execute") else None)
+        return stored(self.key(root, stage, robot, strategy if stage in RUNS else None), stage, robot, broken, strategy)
+
+    def root_of(self, key: str) -> str:
+        """A study whose stage has this key: its config is the one the stored job runs with."""
+        if key not in self._roots:
+            for root, config in self.configs.items():
+                for robot in study_robots(config):
+                    for stage in STAGES:
+                        for strategy in (config["strategies"] if stage in RUNS else [None]):
+                            self.key(root, stage, robot, strategy)
+        if key not in self._roots:
+            raise ConfigError(f"{STORE}{key}: no stage of this config's studies has this key (a stored result of"
+                              " another config or code: run with that config to use it)")
+        return self._roots[key]
+
+    def legacy_path(self, root: str, stage: str, robot: str, broken: str = "none", strategy: str | None = None):
+        """Where the layout before the store kept the output: under the first study (plain first,
+        then the scenarios in the config's order) with the same key; for `migrate` only."""
+        if stage == "primitives":
+            stage, strategy = KIND[strategy], None
+        runs = strategy if stage in RUNS else None
+        mine = self.key(root, stage, robot, runs)
+        holder = next(other for other in self.configs
+                      if _has(self.configs[other], robot) and self.key(other, stage, robot, runs) == mine)
         return PATHS[stage].format(root=holder, robot=robot, broken=broken, strategy=strategy)
+
+
+def view(pairs, out) -> None:
+    """Show stored files in a study's folder: each (path, stored) as a relative link, so the
+    folder can be moved with its store; `out` names them. A plain file of the layout before
+    the store is replaced only when its bytes are the stored ones (else `migrate` first)."""
+    import os
+
+    from .io import write_text
+
+    for mine, target in pairs:
+        link, target = Path(mine), Path(target)
+        if link.exists() and not link.is_symlink() and link.read_bytes() != target.read_bytes():
+            raise OSError(f"{link}: a result of the layout before the store, not the stored {target};"
+                          " `snakemake migrate` moves such files into the store (docs/running.md)")
+        link.parent.mkdir(parents=True, exist_ok=True)
+        temporary = link.with_name(f".{link.name}.link")
+        temporary.unlink(missing_ok=True)
+        temporary.symlink_to(os.path.relpath(target, link.parent))
+        temporary.replace(link)
+    write_text(out, "path,stored\n" + "".join(f"{mine},{target}\n" for mine, target in pairs))
+
+
+def migrate(moves, recorded) -> list[str]:
+    """Move results of the layout before the store to their stored place, recomputing nothing.
+    `moves`: (old, stored, the params the stored job has); an old file moves only when
+    Snakemake's record of it (`recorded(path)`: its params) holds those params, i.e. it was made
+    with the same settings, code and software. Nothing moves if any file is refused."""
+    import shutil
+
+    todo, refused = [], []
+    for old, target, params in moves:
+        old, target = Path(old), Path(target)
+        if target.exists() or not old.is_file() or old.is_symlink():
+            continue
+        record = recorded(str(old))
+        (todo if record is not None and set(params) <= set(record) else refused).append((old, target))
+    if refused:
+        raise ConfigError(f"migrate: {len(refused)} files have no record of being made with this config's settings,"
+                          f" code and software (first: {refused[0][0]}); nothing was moved")
+    for old, target in todo:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(old, target)  # keeps its modification time: nothing downstream looks newer
+    return [f"{old} -> {target}" for old, target in todo]
 
 
 EXECUTION = ("threads",)  # how a study runs, not what it computes

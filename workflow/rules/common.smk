@@ -48,9 +48,16 @@ SOFTWARE = study.software(config)
 ROOT = "results/|results/scenarios/[A-Za-z0-9_-]+/|results/morphology/"
 
 
+def root_of(wildcards):
+    """The study a job runs for: its root (results/, a scenario's), or for a stored stage
+    (results/store/{key}/) any study with that key: they compute the same."""
+    key = wildcards.get("key")
+    return STUDIES.root_of(key) if key else wildcards.get("root", study.PLAIN)
+
+
 def of(wildcards):
-    """The config of the study whose output a job makes (its root: results/ or a scenario's)."""
-    return STUDIES.configs[wildcards.root]
+    """The config of the study whose output a job makes."""
+    return STUDIES.configs[root_of(wildcards)]
 
 
 # A robot file is read by its bytes, not its path: a rule takes its digest as a param (a
@@ -59,7 +66,7 @@ def of(wildcards):
 def robot_files(robots):
     """Params for reading the robot files of `robots(wildcards)`, their digests and paths."""
     def paths(wildcards):
-        return [robot_path(STUDIES.configs[wildcards.get("root", study.PLAIN)], robot) for robot in robots(wildcards)]
+        return [robot_path(of(wildcards), robot) for robot in robots(wildcards)]
     return {"robots": lambda wildcards: [study.digest(path) for path in paths(wildcards)],
             "robot_files": lambda wildcards, output: " ".join(map(str, paths(wildcards)))}
 
@@ -79,7 +86,7 @@ def held(stage, **fixed):
     """An input function: where the job's study finds a stage's output (study.Studies.path)."""
     def find(wildcards):
         values = {**{k: v for k, v in wildcards.items() if k in ("robot", "broken", "strategy")}, **fixed}
-        return STUDIES.path(wildcards.root, stage, values["robot"], values.get("broken", "none"),
+        return STUDIES.path(root_of(wildcards), stage, values["robot"], values.get("broken", "none"),
                             values.get("strategy"))
     return find
 
@@ -93,7 +100,7 @@ def settings(*sections, **parts):
 # backend a job also asks for a GPU (docs/scaling.md says how to override them).
 def runtime(stage):
     return lambda wildcards, threads, attempt: study.runtime(
-        stage, of(wildcards), robots_of(wildcards.root)[wildcards.robot].m, threads, attempt)
+        stage, of(wildcards), robots_of(root_of(wildcards))[wildcards.robot].m, threads, attempt)
 
 
 def memory(wildcards, attempt):
@@ -195,3 +202,42 @@ def healthy_details(wildcards):
     """The evaluation's JSONs of the morphology study's healthy robots, per robot and strategy."""
     return [details_of(STUDIES.path(wildcards.root, "evaluate", robot, "none", strategy))
             for robot in of(wildcards)["robots"] for strategy in strategies(wildcards.root)]
+
+
+# A study's folder shows its stored stage outputs where docs/outputs.md says they are, as links
+# into the store, one table a stage naming them ({root}stored/{stage}.csv, rule `view`).
+VIEWED = ("model", "scene", "predefined", "adapted", "taskbased", "evaluate", "execute")
+BESIDE = {"model": ".png", "evaluate": ".json"}  # a second file each of these stages writes
+
+
+def outputs_of(root, stage):
+    """A stage's outputs in a study, as (robot, failure set, strategy)."""
+    config_, sets, chosen = STUDIES.configs[root], sets_of(root), strategies(root)
+    if stage == "model":
+        return [(robot, "none", None) for robot in study_robots(config_)]
+    if stage in ("scene", "predefined"):
+        return [(robot, "none", None) for robot in config_["robots"]]
+    if stage in ("adapted", "taskbased"):
+        wanted = {"adapted": "a", "taskbased": "m"}[stage] in chosen
+        return [(robot, broken, None) for robot in sets for broken in sets[robot] if wanted]
+    if stage == "evaluate":
+        return [(robot, broken, s) for robot in sets for broken in sets[robot] for s in chosen]
+    return [(robot, broken, "r") for robot, broken in fig11_rows(root).items() if all_strategies(root)]
+
+
+def shown(root, stage, where=None):
+    """(the file in the study's folder, where it is stored) for each output of a stage;
+    `where`: another place to take it from (Studies.legacy_path, for `migrate`)."""
+    where = where or STUDIES.path
+    pairs = []
+    for robot, broken, strategy in outputs_of(root, stage):
+        mine = study.PATHS[stage].format(root=root, robot=robot, broken=broken, strategy=strategy)
+        other = where(root, stage, robot, broken, strategy)
+        pairs.append((mine, other))
+        if stage in BESIDE:
+            pairs.append(tuple(os.path.splitext(p)[0] + BESIDE[stage] for p in (mine, other)))
+    return list(dict.fromkeys(pairs))
+
+
+def views(root, stages=VIEWED):
+    return [f"{root}stored/{stage}.csv" for stage in stages]

@@ -7,8 +7,8 @@ rule evaluate:
         model=held("scene"),
         primitives=held("primitives"),
     output:
-        trials=protected("{root}trials/{robot}/{strategy}/{broken}.csv"),
-        details=protected("{root}trials/{robot}/{strategy}/{broken}.json"),
+        trials="results/store/{key}/trials/{robot}/{strategy}/{broken}.csv",
+        details="results/store/{key}/trials/{robot}/{strategy}/{broken}.json",
     wildcard_constraints:
         strategy="r|a|m",
     params:
@@ -23,9 +23,9 @@ rule evaluate:
     group:
         "evaluate"
     log:
-        "{root}logs/evaluate/{robot}/{strategy}/{broken}.log",
+        "results/store/{key}/logs/evaluate/{robot}/{strategy}/{broken}.log",
     benchmark:
-        "{root}benchmarks/evaluate/{robot}/{strategy}/{broken}.tsv"
+        "results/store/{key}/benchmarks/evaluate/{robot}/{strategy}/{broken}.tsv"
     shell:
         "modexp evaluate --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
         " --strategy {wildcards.strategy} --primitives {input.primitives} --settings {params.settings:q}"
@@ -37,7 +37,7 @@ rule execute:
         model=held("model"),
         primitives=held("primitives"),
     output:
-        "{root}primitives/{robot}/executed/{strategy}/{broken}.json",
+        "results/store/{key}/primitives/{robot}/executed/{strategy}/{broken}.json",
     wildcard_constraints:
         strategy="r|a|m",
     params:
@@ -45,7 +45,7 @@ rule execute:
         code=stage_code("execute"),
         software=SOFTWARE,
     log:
-        "{root}logs/execute/{robot}/{strategy}/{broken}.log",
+        "results/store/{key}/logs/execute/{robot}/{strategy}/{broken}.log",
     shell:
         "modexp execute --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
         " --strategy {wildcards.strategy} --primitives {input.primitives} --settings {params.settings:q}"
@@ -54,4 +54,4 @@ rule execute:
 
 rule trials:
     input:
-        per_set(study.PLAIN, "evaluate"),
+        views(study.PLAIN, ("evaluate",)),

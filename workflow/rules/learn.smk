@@ -7,7 +7,7 @@ rule predefined:
     input:
         model=held("model"),
     output:
-        protected("{root}primitives/{robot}/predefined.json"),
+        "results/store/{key}/primitives/{robot}/predefined.json",
     params:
         settings=stage_settings("predefined"),
         code=stage_code("predefined"),
@@ -18,9 +18,9 @@ rule predefined:
         mem_mb=memory,
         **GPU,
     log:
-        "{root}logs/predefined/{robot}.log",
+        "results/store/{key}/logs/predefined/{robot}.log",
     benchmark:
-        "{root}benchmarks/predefined/{robot}.tsv"
+        "results/store/{key}/benchmarks/predefined/{robot}.tsv"
     shell:
         "modexp predefined --model {input.model} --robot {wildcards.robot}"
         " --settings {params.settings:q} --threads {threads} --out {output} 2> {log}"
@@ -31,7 +31,7 @@ rule adapted:
         model=held("model"),
         start=held("predefined"),
     output:
-        protected("{root}primitives/{robot}/adapted/{broken}.json"),
+        "results/store/{key}/primitives/{robot}/adapted/{broken}.json",
     params:
         settings=stage_settings("adapted"),
         code=stage_code("adapted"),
@@ -44,9 +44,9 @@ rule adapted:
     group:
         "adapted"
     log:
-        "{root}logs/adapted/{robot}/{broken}.log",
+        "results/store/{key}/logs/adapted/{robot}/{broken}.log",
     benchmark:
-        "{root}benchmarks/adapted/{robot}/{broken}.tsv"
+        "results/store/{key}/benchmarks/adapted/{robot}/{broken}.tsv"
     shell:
         "modexp adapted --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
         " --start {input.start} --settings {params.settings:q} --threads {threads} --out {output} 2> {log}"
@@ -56,7 +56,7 @@ rule taskbased:
     input:
         model=held("model"),
     output:
-        protected("{root}primitives/{robot}/taskbased/{broken}.json"),
+        "results/store/{key}/primitives/{robot}/taskbased/{broken}.json",
     params:
         settings=stage_settings("taskbased"),
         code=stage_code("taskbased"),
@@ -69,9 +69,9 @@ rule taskbased:
     group:
         "taskbased"
     log:
-        "{root}logs/taskbased/{robot}/{broken}.log",
+        "results/store/{key}/logs/taskbased/{robot}/{broken}.log",
     benchmark:
-        "{root}benchmarks/taskbased/{robot}/{broken}.tsv"
+        "results/store/{key}/benchmarks/taskbased/{robot}/{broken}.tsv"
     shell:
         "modexp taskbased --model {input.model} --robot {wildcards.robot} --broken {wildcards.broken}"
         " --settings {params.settings:q} --threads {threads} --out {output} 2> {log}"
@@ -79,6 +79,4 @@ rule taskbased:
 
 rule learn:
     input:
-        expand("results/primitives/{robot}/predefined.json", robot=STUDY),
-        per_set(study.PLAIN, "adapted", ("a",)),
-        per_set(study.PLAIN, "taskbased", ("m",)),
+        views(study.PLAIN, ("predefined", "adapted", "taskbased")),

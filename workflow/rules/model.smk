@@ -4,14 +4,14 @@
 
 rule model:
     output:
-        xml="{root}models/{robot}.xml",
-        schematic="{root}models/{robot}.png",
+        xml="results/store/{key}/models/{robot}.xml",
+        schematic="results/store/{key}/models/{robot}.png",
     params:
         **ROBOT_FILE,
         settings=stage_settings("model"),
         code=stage_code("model"),
     log:
-        "{root}logs/model/{robot}.log",
+        "results/store/{key}/logs/model/{robot}.log",
     shell:
         "modexp model --robot {params.robot_files} --settings {params.settings:q}"
         " --xml {output.xml} --schematic {output.schematic} > {log} 2>&1"
@@ -19,19 +19,47 @@ rule model:
 
 rule scene:
     output:
-        "{root}scenes/{robot}.xml",
+        "results/store/{key}/scenes/{robot}.xml",
     params:
         **ROBOT_FILE,
         settings=stage_settings("scene"),
         code=stage_code("scene"),
     log:
-        "{root}logs/scene/{robot}.log",
+        "results/store/{key}/logs/scene/{robot}.log",
     shell:
         "modexp model --robot {params.robot_files} --settings {params.settings:q} --xml {output} > {log} 2>&1"
 
 
 rule models:
     input:
-        expand("results/models/{robot}.xml", robot=MODELLED),
-        expand("results/models/{robot}.png", robot=MODELLED),
-        expand("results/scenes/{robot}.xml", robot=STUDY),
+        views(study.PLAIN, ("model", "scene")),
+
+
+rule view:
+    """A study's stored outputs of one stage shown in its folder, as links into the store."""
+    input:
+        lambda w: [stored for _, stored in shown(w.root, w.stage)],
+    output:
+        "{root}stored/{stage}.csv",
+    wildcard_constraints:
+        stage="|".join(VIEWED),
+    run:
+        study.view(shown(wildcards.root, wildcards.stage), output[0])
+
+
+def legacy_params(root, stage):
+    """What a stage's job of the layout before the store recorded as its params, for this config."""
+    config_ = STUDIES.configs[root]
+    params = [study.stage_settings(config_, stage), stage_code(stage)]
+    return params + ([study.software(config_, study.LEGACY_SOFTWARE)] if stage in study.SIMULATING else [])
+
+
+rule migrate:
+    """A study finished in the layout before the store (results under the first study that
+    needed them), moved into the store once, recomputing nothing (docs/running.md); a later
+    run links each study's folder to it."""
+    run:
+        moves = [(old, new, legacy_params(root, stage)) for root in STUDIES.configs for stage in VIEWED
+                 for (_, new), (_, old) in zip(shown(root, stage), shown(root, stage, STUDIES.legacy_path))]
+        moved = study.migrate(moves, workflow.persistence.params)
+        print(f"migrate: moved {len(moved)} files into {study.STORE}", *moved, sep="\n")

@@ -44,3 +44,4 @@ rule morphology:
     input:
         [f"{study.MORPHOLOGY}{path}" for path in ("summary.csv", "paired.csv", "morphology.png", "gallery.png",
                                                    "study.json", *[f"tables/{name}.csv" for name in TABLES])],
+        views(study.MORPHOLOGY),

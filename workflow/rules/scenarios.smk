@@ -32,4 +32,5 @@ rule scenarios:
     input:
         [f"{root}{path}" for root in SCENARIOS
          for path in ("tables/sratio.csv", "study.json", *[f[len(root):] for f in study_figures(root)])],
+        [view for root in SCENARIOS for view in views(root)],
         rules.compare.output if SCENARIOS else [],
