@@ -9,18 +9,19 @@ except ConfigError as err:
 FIG13_SETTINGS = ("seed", "module", "physics", "cpg", "primitives", "rrt", "scene", "reality", "fig13")
 
 
-def fig13_inputs(wildcards):
-    """Per case (fig13.cases, the task last) the model it plans in, the scene's (the open
-    floor's for the task), and its strategy's primitives: where the plain study finds them."""
-    return {"models": [STUDIES.path(study.PLAIN, "model" if case.scene == FIG13.TASK else "scene", case.robot)
-                       for case in FIG13_CASES],
-            "primitives": [STUDIES.path(study.PLAIN, "primitives", case.robot, case.broken, case.strategy)
-                           for case in FIG13_CASES]}
+# Per case (fig13.cases, the task last) the model it plans in, the scene's (the open floor's for
+# the task), and its strategy's primitives: where the plain study finds them, this stage's one lookup.
+FIG13_INPUTS = {
+    "models": [STUDIES.path(study.PLAIN, "model" if case.scene == FIG13.TASK else "scene", case.robot)
+               for case in FIG13_CASES],
+    "primitives": [STUDIES.path(study.PLAIN, "primitives", case.robot, case.broken, case.strategy)
+                   for case in FIG13_CASES],
+}
 
 
 rule fig13_runs:
     input:
-        unpack(fig13_inputs),
+        **FIG13_INPUTS,
     output:
         table=report("results/tables/fig13.csv", caption=caption("fig13_table"), category="Tables"),
         runs=report("results/tables/fig13_runs.csv", caption=caption("fig13_runs"), category="Tables"),
