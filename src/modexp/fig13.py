@@ -324,6 +324,7 @@ def _replan(learner: Learner, x: np.ndarray, failure: Failure, names, live: list
             t0 = time.perf_counter()
             results = lockstep.run(learner, jobs)
             timing.append({"case": case.name, "plans": "replan", "count": len(jobs), "seconds": time.perf_counter() - t0})
+            log.info("fig13 %s: %d runs planned again, %d done", case.name, len(jobs), len(done))
             for r, result in zip(going, results):
                 r["result"] = result
                 r["plans"].append(_plan_record(result))
