@@ -20,7 +20,8 @@ configfile: os.path.join(workflow.basedir, "config/config.yaml")
 # A report describes the study that ran: its config as recorded beside its results
 # (results/study.json), not the config given at report time; the scenarios and the morphology
 # study given are kept (each is a study of its own, recorded in its own folder).
-if "--report" in sys.argv and os.path.exists("results/study.json"):
+REPORTING = any(arg == "--report" or arg.startswith("--report=") for arg in sys.argv)
+if REPORTING and os.path.exists("results/study.json"):
     with open("results/study.json") as recorded:
         given = {key: config[key] for key in ("scenarios", "morphology") if key in config}
         config.clear()
@@ -56,6 +57,7 @@ localrules:
     all,
     view,
     migrate,
+    morphology_robot,
     models,
     model,
     scene,

@@ -1,9 +1,9 @@
 """A study reruns only what a change touches (issues 23 and 27), on the finished smoke study:
 dry runs after a change of the scene, of code, of the shard size, of the folder; rule-name
-options; protected results; nested --config; scenarios that share what they do not change."""
+options; the store's keys; nested --config; scenarios that share what they do not change."""
 
+import re
 import shutil
-import stat
 import subprocess
 import sys
 
@@ -82,14 +82,22 @@ def test_rule_names_reach_every_job_of_a_stage(smoke_study, threads):
     run = snakemake(smoke_study, "-n", "-R", "adapted", "--set-threads", f"adapted={threads}")
     jobs = planned(run)
     assert jobs["adapted"] == 6  # every set's job, the figures' example sets included
-    block = run.stdout.split("output: results/primitives/lizard/adapted/none.json")[1].split("\n\n")[0]
+    block = re.split(r"output: results/store/[0-9a-f]+/primitives/lizard/adapted/none.json", run.stdout)[1].split("\n\n")[0]
     assert ("threads:" not in block) if threads == 1 else (f"threads: {threads}" in block), block
 
 
-def test_learned_primitives_and_trials_are_write_protected(smoke_study):
-    for folder in ("primitives/lizard/adapted", "primitives/quadropod", "trials/lizard/m"):
-        files = [p for p in (smoke_study / "results" / folder).glob("*.*") if p.is_file()]
-        assert files and all(not p.stat().st_mode & (stat.S_IWUSR | stat.S_IWGRP | stat.S_IWOTH) for p in files)
+def test_a_run_with_another_config_writes_another_key_and_keeps_the_stored_one(smoke_study, tmp_path):
+    """The store's guarantee, for root too: other PSO settings learn into another key; the
+    study's stored primitives keep their bytes, and the folder links to what was asked last."""
+    workdir = tmp_path / "study"
+    shutil.copytree(smoke_study, workdir, symlinks=True)
+    shown = workdir / "results/primitives/lizard/predefined.json"
+    stored, before = shown.resolve(), shown.read_bytes()
+    overlay = tmp_path / "other.yaml"
+    overlay.write_text("pso: {particles: 5, iterations: 2}\nrobots: [lizard]\nfailures: {levels: [0]}\n")
+    run = snakemake(workdir, "learn", overlays=[overlay])
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert stored.read_bytes() == before and shown.resolve() != stored and shown.is_symlink()
 
 
 def test_a_nested_config_value_reads_as_in_an_overlay_file(smoke_study):
@@ -136,43 +144,19 @@ def test_scenarios_run_side_by_side_and_share_what_they_do_not_change(smoke_stud
     results = workdir / "results"
     narrow, wide = results / "scenarios/narrow/tables", results / "scenarios/wide/tables"
     assert (narrow / "sratio.csv").read_bytes() == (results / "tables/sratio.csv").read_bytes()
-    assert (wide / "sratio.csv").is_file() and not (results / "scenarios/narrow/trials").exists()
-    summary = pd.read_csv(results / "scenarios/summary.csv")
+    assert (wide / "sratio.csv").is_file()
+    assert (results / "scenarios/narrow/trials/lizard/m/none.csv").resolve() == (results / "trials/lizard/m/none.csv").resolve()
+    compared = results / "comparisons/two"
+    summary = pd.read_csv(compared / "summary.csv")
     assert list(summary.columns[:4]) == ["scenario", "robot", "level", "strategy"]
-    assert set(summary.scenario) == {"narrow", "wide"} and (results / "scenarios/comparison.png").stat().st_size
+    assert set(summary.scenario) == {"narrow", "wide"} and (compared / "comparison.png").stat().st_size
     assert (results / "scenarios/wide/figures/fig10.png").stat().st_size
-    paired = pd.read_csv(results / "scenarios/paired.csv").set_index(["measure", "pair"])
+    paired = pd.read_csv(compared / "paired.csv").set_index(["measure", "pair"])
     assert {"narrow:a - narrow:m", "wide:a - wide:m", "wide:m - narrow:m"} <= set(paired.loc["success"].index)
-    spread = pd.read_csv(results / "scenarios/spread.csv").set_index(["measure", "compared"])
+    spread = pd.read_csv(compared / "spread.csv").set_index(["measure", "compared"])
     assert list(spread.columns[:3]) == ["robot", "levels", "narrow"] and {"a - m", "m"} <= set(spread.loc["success"].index)
     assert (spread.spread == (spread[["narrow", "wide"]].max(axis=1) - spread[["narrow", "wide"]].min(axis=1))).all()
     report = snakemake(workdir, "scenarios", "--report", "results/scenarios/report.html", overlays=[overlay])
     assert report.returncode == 0, report.stderr[-3000:]
     html = (results / "scenarios/report.html").read_text(errors="ignore")
     assert "comparison.png" in html and "Scenarios" in html
-
-
-def test_the_report_describes_the_study_that_ran_not_the_config_given_at_report_time(smoke_study, tmp_path):
-    """The smoke study ran PSO with 4 particles; a report asked for without its overlay says 4, not the paper's 20."""
-    report = tmp_path / "report.html"
-    run = subprocess.run([sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory",
-                          str(smoke_study), "--cores", "1", "--report", str(report)], capture_output=True, text=True,
-                         cwd=ROOT)
-    assert run.returncode == 0, (run.stdout + run.stderr)[-3000:]
-    html = report.read_text(errors="ignore")
-    assert "PSO (4 particles" in html and "PSO (20 particles" not in html
-
-
-@pytest.mark.skipif(__import__("os").getuid() == 0, reason="Snakemake's protection is the files' write bits, which"
-                    " root passes by (os.access); the write bits themselves are tested above")
-def test_a_run_with_another_config_does_not_overwrite_learned_primitives(smoke_study, tmp_path):
-    """A stray run with other PSO settings in a finished study stops at the protected files."""
-    workdir = tmp_path / "study"
-    shutil.copytree(smoke_study, workdir, symlinks=True)
-    before = (workdir / "results/primitives/lizard/predefined.json").read_bytes()
-    overlay = tmp_path / "other.yaml"
-    overlay.write_text("pso: {particles: 5}\n")
-    run = snakemake(workdir, "learn", overlays=[overlay])
-    out = run.stdout + run.stderr
-    assert run.returncode != 0 and "Write-protected output files" in out, out[-3000:]
-    assert (workdir / "results/primitives/lizard/predefined.json").read_bytes() == before

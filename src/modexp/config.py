@@ -16,7 +16,7 @@ import yaml
 
 from . import failure
 from .cpg import PARAMETERS
-from .robot import Robot, RobotError, load_robot
+from .robot import TO_WRITE, Robot, RobotError, load_robot, to_write
 
 
 SCHEMA = "workflow/schemas/config.schema.yaml"  # relative to the workflow's root
@@ -35,7 +35,7 @@ def resolve_robot_dirs(config: dict, root) -> None:
     own = [] if own is None else [own] if isinstance(own, str) else own
     folders = [Path(folder).absolute() for folder in own]
     for folder in folders:
-        if not folder.is_dir():
+        if not folder.is_dir() and not any(Path(path).parent == folder for path in TO_WRITE):
             raise ConfigError(f"robot_dir: {folder}: no such folder")
     config["robot_dir"] = list(dict.fromkeys(map(str, folders + [Path(root).absolute() / BUILT_IN_ROBOTS])))
 
@@ -43,7 +43,7 @@ def resolve_robot_dirs(config: dict, root) -> None:
 def robot_path(config: dict, name: str) -> Path:
     """The robot's file in the first of the folders of resolve_robot_dirs that holds one."""
     paths = [Path(folder) / f"{name}.yaml" for folder in config["robot_dir"]]
-    found = [path for path in paths if path.is_file()]
+    found = [path for path in paths if path.is_file() or to_write(path) is not None]
     if not found:
         raise RobotError(f"no robot file {name}.yaml in {' or '.join(config['robot_dir'])}")
     return found[0]

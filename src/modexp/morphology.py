@@ -96,6 +96,16 @@ def generate(settings: dict) -> dict[str, str]:
     return robots
 
 
+def planned(settings: dict, folder: str | Path = FOLDER) -> list[str]:
+    """The generated robots, their files to be written by the workflow's rule (robot.TO_WRITE):
+    reading the workflow writes no file, and a file is written only when a job reads it."""
+    from .robot import TO_WRITE
+
+    robots = generate(settings)
+    TO_WRITE.update({str((Path(folder) / f"{name}.yaml").absolute()): text for name, text in robots.items()})
+    return list(robots)
+
+
 def write(settings: dict, folder: str | Path = FOLDER) -> list[str]:
     """Write the generated robots into `folder`, each file only where its bytes change (so
     nothing that reads it reruns), and remove generated robots of an earlier, larger count."""

@@ -13,6 +13,8 @@ run (the workflow puts the checkout's src/ first on PYTHONPATH).
 from __future__ import annotations
 
 import ast
+import copy
+import functools
 import hashlib
 from pathlib import Path
 
@@ -84,25 +86,46 @@ def _reached(tree: ast.Module, entry: str) -> list[ast.stmt]:
     return sorted(order, key=lambda node: node.lineno)
 
 
+@functools.lru_cache(maxsize=None)
+def _parsed(path: Path, stamp) -> ast.Module:
+    """A module's syntax tree, read once a process per version of the file (`stamp`); not to be changed."""
+    return ast.parse(path.read_text())
+
+
+@functools.lru_cache(maxsize=None)
+def _dump(path: Path, stamp, entry: str | None = None) -> str:
+    """What the hash takes of a module (or of what its function `entry` reaches), once a process
+    per version of the file: the workflow asks for each stage's hash, and most share modules."""
+    if entry is None:
+        return ast.dump(_without_docstrings(ast.parse(path.read_text())))
+    return "".join(ast.dump(_without_docstrings(copy.deepcopy(node))) for node in _reached(_parsed(path, stamp), entry))
+
+
+@functools.lru_cache(maxsize=None)
+def _imported(path: Path, stamp, entry: str | None = None) -> frozenset[str]:
+    """The modexp modules a module (or what its function `entry` reaches) imports, once a process per version."""
+    tree = _parsed(path, stamp)
+    return frozenset().union(*(_imports(node) for node in _reached(tree, entry))) if entry else frozenset(_imports(tree))
+
+
 def code_hash(*entries: str, package: str | Path = PACKAGE) -> str:
     """The hash of the code a stage runs: `module:function` entries (the function and what it
     reaches in its module) or whole modules by name, and every modexp module they import;
     io (its output writing) is always included."""
     package = Path(package)
-    parsed: dict[str, ast.Module] = {}
 
-    def tree(name: str) -> ast.Module:
-        if name not in parsed:
-            parsed[name] = ast.parse((package / f"{name}.py").read_text())
-        return parsed[name]
+    def source(name: str) -> tuple[Path, tuple]:
+        path = package / f"{name}.py"
+        status = path.stat()
+        return path, (status.st_mtime_ns, status.st_size)
+
 
     parts, modules = {}, set()
     for entry in entries:
         module, _, function = entry.partition(":")
         if function:
-            reached = _reached(tree(module), function)
-            parts[entry] = reached
-            modules |= set().union(*(_imports(node) for node in reached))
+            parts[entry] = _dump(*source(module), function)
+            modules |= _imported(*source(module), function)
         else:
             modules.add(module)
     todo = ["io", *modules]
@@ -110,6 +133,9 @@ def code_hash(*entries: str, package: str | Path = PACKAGE) -> str:
         name = todo.pop()
         if name in parts:
             continue
-        parts[name] = [tree(name)]
-        todo.extend(_imports(tree(name)))
-    return _digest(node for key in sorted(parts) for node in parts[key])
+        parts[name] = _dump(*source(name))
+        todo.extend(_imported(*source(name)))
+    digest = hashlib.sha256()
+    for key in sorted(parts):
+        digest.update(parts[key].encode())
+    return digest.hexdigest()[:16]

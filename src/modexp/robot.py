@@ -187,12 +187,29 @@ def parse_robot(data, source: str = "robot") -> Robot:
     return robot
 
 
+# Robot files that a rule of the workflow writes (the morphology study's generated robots),
+# by absolute path: read from here until they exist, so that reading the workflow writes no file.
+TO_WRITE: dict[str, str] = {}
+
+
+def to_write(path: str | Path) -> str | None:
+    """The text a rule will write at `path`, where the file is not there yet."""
+    path = Path(path)
+    return None if path.is_file() else TO_WRITE.get(str(path.absolute()))
+
+
+def robot_bytes(path: str | Path) -> bytes:
+    """A robot file's bytes, or those a rule will write there."""
+    text = to_write(path)
+    return Path(path).read_bytes() if text is None else text.encode()
+
+
 def load_robot(path: str | Path) -> Robot:
     path = Path(path)
-    if not path.is_file():
+    if not path.is_file() and to_write(path) is None:
         raise RobotError(f"{path}: robot file not found")
     try:
-        data = yaml.safe_load(path.read_text())
+        data = yaml.safe_load(robot_bytes(path))
     except yaml.YAMLError as err:
         raise RobotError(f"{path}: not valid YAML ({err})") from None
     return parse_robot(data, str(path))

@@ -138,6 +138,22 @@ def overlaid(config: dict, overlay: dict, root: Path, overlays_given: dict, wher
 
 
 MORPHOLOGY = "results/morphology/"
+COMPARISON_ROOT = "results/comparisons/"
+
+
+def comparison_name(config: dict, configfiles) -> str:
+    """Where the scenarios' comparison lands: config `comparison`, else the name of the last
+    config file that names scenarios, so that two scenario files compared in one folder keep both."""
+    import yaml
+
+    if config.get("comparison"):
+        return config["comparison"]
+    named = [Path(f).stem for f in configfiles if "scenarios" in (yaml.safe_load(Path(f).read_text()) or {})]
+    name = named[-1] if named else "scenarios"
+    if not NAME.fullmatch(name):
+        raise ConfigError(f"{name}: a scenario file's name names its comparison's folder: letters, digits, - and _"
+                          " (or set `comparison`)")
+    return name
 
 
 def morphology_config(config: dict, root: Path, overlays_given: dict, generated: list[str]) -> dict:
@@ -293,7 +309,9 @@ def recorded(config: dict) -> dict:
 
 def digest(path) -> str:
     """A file's bytes as a hash: what a stage reads of a robot file, wherever it lies."""
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
+    from .robot import robot_bytes
+
+    return hashlib.sha256(robot_bytes(path)).hexdigest()[:16]
 
 
 def _has(config: dict, robot: str) -> bool:

@@ -9,6 +9,8 @@ from modexp.config import (SCHEMA, ConfigError, check, follow_robots, resolve_ro
                            study_robots, study_sets, typed)
 from modexp.provenance import code_hash
 from modexp import morphology, study
+from modexp.io import write_text
+from modexp.robot import TO_WRITE
 
 PACKAGE = os.path.join(workflow.basedir, "src", "modexp")  # the checkout's package: what the rules run and hash
 # --config reads nested values as text ('rrt={"k_max": 9}' gives "9"): each is read as YAML,
@@ -24,10 +26,10 @@ try:
     follow_robots(config, GIVEN)
     resolve_robot_dirs(config, workflow.basedir)  # the user's robot_dir relative to the working directory
     ROBOTS = check(config)
-    # The morphology study's robot files, written here (when Snakemake reads the workflow, a few
-    # ms) so that every study's stage keys can read their bytes; a file is rewritten only when
-    # its bytes change, so nothing reruns unless the `morphology` settings or the generator do.
-    GENERATED = morphology.write(config["morphology"])
+    # The morphology study's robot files: generated here, in memory (robot.TO_WRITE), so that
+    # every study's stage keys can read their bytes; rule morphology_robot writes a file when a
+    # job reads it, so reading the workflow writes no file.
+    GENERATED = morphology.planned(config["morphology"])
     STUDIES = study.Studies({**study.scenario_configs(config, workflow.basedir, GIVEN),
                              study.MORPHOLOGY: study.morphology_config(config, workflow.basedir, GIVEN, GENERATED)},
                             {stage.command: code_hash(stage.command, package=PACKAGE) for stage in study.STAGES.values()})
@@ -63,15 +65,25 @@ def of(wildcards):
 # A robot file is read by its bytes, not its path: a rule takes its digest as a param (a
 # changed file reruns what reads it) and its path as a param of the output (Snakemake does not
 # compare those), so a study or checkout copied or moved elsewhere reruns nothing.
+def robot_paths(robots):
+    return lambda wildcards: [robot_path(of(wildcards), robot) for robot in robots(wildcards)]
+
+
 def robot_files(robots):
     """Params for reading the robot files of `robots(wildcards)`, their digests and paths."""
-    def paths(wildcards):
-        return [robot_path(of(wildcards), robot) for robot in robots(wildcards)]
+    paths = robot_paths(robots)
     return {"robots": lambda wildcards: [study.digest(path) for path in paths(wildcards)],
             "robot_files": lambda wildcards, output: " ".join(map(str, paths(wildcards)))}
 
 
+def robot_inputs(robots):
+    """An input function: those of the robot files that a rule writes (the generated robots)."""
+    paths = robot_paths(robots)
+    return lambda wildcards: [os.path.relpath(path) for path in paths(wildcards) if str(path.absolute()) in TO_WRITE]
+
+
 ROBOT_FILE = robot_files(lambda wildcards: [wildcards.robot])
+ROBOT_INPUT = robot_inputs(lambda wildcards: [wildcards.robot])
 
 
 def stage_settings(stage):
@@ -99,8 +111,13 @@ def settings(*sections, **parts):
 # Resources of a heavy job (study.runtime, study.memory): a retry asks for more; with the Warp
 # backend a job also asks for a GPU (docs/scaling.md says how to override them).
 def runtime(stage):
-    return lambda wildcards, threads, attempt: study.runtime(
-        stage, of(wildcards), robots_of(root_of(wildcards))[wildcards.robot].m, threads, attempt)
+    return lambda wildcards, threads, attempt: minutes(stage, root_of(wildcards), wildcards.robot, threads, attempt)
+
+
+@functools.cache
+def minutes(stage, root, robot, threads, attempt):
+    """One value per stage, study and robot: Snakemake asks for a job's resources many times."""
+    return study.runtime(stage, STUDIES.configs[root], robots_of(root)[robot].m, threads, attempt)
 
 
 def memory(wildcards, attempt):
@@ -108,6 +125,21 @@ def memory(wildcards, attempt):
 
 
 GPU = {"gpu": 1} if config["physics"]["backend"] == "warp" else {}
+
+
+# A run with an executor or a profile named (a cluster: profiles/slurm) asks for each job's
+# resources; a local run ignores the runtime and has no retries. The executor is not known yet
+# when the workflow is read, so the command line tells.
+CLUSTER = bool(os.environ.get("SNAKEMAKE_PROFILE")) or any(
+    arg in ("-e", "--executor", "--profile") or arg.startswith(("--executor=", "--profile=")) for arg in sys.argv)
+
+
+def heavy(stage):
+    """A heavy job's resources: on a cluster functions of the job (the set's runtime, more on a
+    retry), locally plain numbers, which Snakemake evaluates at no cost (3,000 jobs)."""
+    if not CLUSTER:
+        return {"mem_mb": study.memory(1), **GPU}
+    return {"runtime": runtime(stage), "mem_mb": memory, **GPU}
 
 
 @functools.cache
@@ -241,3 +273,17 @@ def shown(root, stage, where=None):
 
 def views(root, stages=VIEWED):
     return [f"{root}stored/{stage}.csv" for stage in stages]
+
+
+# The report: each study's entries under a subcategory of their own, labelled with the study
+# and the file, so the scenarios' figures of one name stay apart.
+def study_label(wildcards):
+    root = wildcards.root
+    return "the study" if root == study.PLAIN else root[len("results/"):-1]
+
+
+def study_report(path, caption_name, category):
+    """A study's file in the report, under its study's subcategory, labelled with the study and the file."""
+    name = os.path.basename(path)
+    return report(path, caption=caption(caption_name), category=category, subcategory=study_label,
+                  labels=lambda wildcards: {"study": study_label(wildcards), "file": name.format(**dict(wildcards.items()))})

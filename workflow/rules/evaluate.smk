@@ -17,9 +17,7 @@ rule evaluate:
         software=SOFTWARE,
     threads: config["threads"]
     resources:
-        runtime=runtime("evaluate"),
-        mem_mb=memory,
-        **GPU,
+        **heavy("evaluate"),
     group:
         "evaluate"
     log:

@@ -14,16 +14,16 @@ rule sratio:
         code=code_hash("cli:cmd_tables", package=PACKAGE),
         out=lambda w: f"{w.root}tables",
     output:
-        sratio=report("{root}tables/sratio.csv", caption=caption("sratio"), category="Tables"),
-        summary=report("{root}tables/summary.csv", caption=caption("summary"), category="Tables"),
-        fig10=report("{root}tables/fig10.csv", caption=caption("fig10_table"), category="Tables"),
-        speed=report("{root}tables/speed.csv", caption=caption("speed"), category="Tables"),
-        trials=report("{root}tables/trials.csv", caption=caption("trials"), category="Tables"),
-        budget=report("{root}tables/budget.csv", caption=caption("budget_table"), category="Tables"),
-        rates=report("{root}tables/rates.csv", caption=caption("rates"), category="Statistics"),
-        paired=report("{root}tables/paired.csv", caption=caption("paired"), category="Statistics"),
-        survival=report("{root}tables/survival.csv", caption=caption("survival_table"), category="Statistics"),
-        hull=report("{root}tables/hull.csv", caption=caption("hull_table"), category="Statistics"),
+        sratio=study_report("{root}tables/sratio.csv", "sratio", "Tables"),
+        summary=study_report("{root}tables/summary.csv", "summary", "Tables"),
+        fig10=study_report("{root}tables/fig10.csv", "fig10_table", "Tables"),
+        speed=study_report("{root}tables/speed.csv", "speed", "Tables"),
+        trials=study_report("{root}tables/trials.csv", "trials", "Tables"),
+        budget=study_report("{root}tables/budget.csv", "budget_table", "Tables"),
+        rates=study_report("{root}tables/rates.csv", "rates", "Statistics"),
+        paired=study_report("{root}tables/paired.csv", "paired", "Statistics"),
+        survival=study_report("{root}tables/survival.csv", "survival_table", "Statistics"),
+        hull=study_report("{root}tables/hull.csv", "hull_table", "Statistics"),
     log:
         "{root}logs/tables.log",
     shell:
@@ -50,8 +50,10 @@ rule study_record:
 
 
 rule fig07:
+    input:
+        robot_inputs(lambda w: study_robots(of(w))),
     output:
-        png=report("{root}figures/fig07.png", caption=caption("fig07"), category="Figures"),
+        png=study_report("{root}figures/fig07.png", "fig07", "Figures"),
         pdf="{root}figures/fig07.pdf",
     params:
         **robot_files(lambda w: study_robots(of(w))),
@@ -66,7 +68,7 @@ rule fig08:
     input:
         lambda w: [details_of(STUDIES.path(w.root, "evaluate", w.robot, w.broken, s)) for s in ("r", "a", "m")],
     output:
-        png=report("{root}figures/fig08_{robot}_{broken}.png", caption=caption("fig08"), category="Figures"),
+        png=study_report("{root}figures/fig08_{robot}_{broken}.png", "fig08", "Figures"),
         pdf="{root}figures/fig08_{robot}_{broken}.pdf",
     params:
         settings=lambda w: study.settings(of(w), ("scene", "rrt")),
@@ -82,7 +84,7 @@ rule fig09:
     input:
         "{root}tables/speed.csv",
     output:
-        png=report("{root}figures/fig09.png", caption=caption("fig09"), category="Figures"),
+        png=study_report("{root}figures/fig09.png", "fig09", "Figures"),
         pdf="{root}figures/fig09.pdf",
     params:
         code=FIGURE_CODE,
@@ -96,7 +98,7 @@ rule fig10:
     input:
         "{root}tables/fig10.csv",
     output:
-        png=report("{root}figures/fig10.png", caption=caption("fig10"), category="Figures"),
+        png=study_report("{root}figures/fig10.png", "fig10", "Figures"),
         pdf="{root}figures/fig10.pdf",
     params:
         code=FIGURE_CODE,
@@ -110,7 +112,7 @@ rule fig10_budget:
     input:
         "{root}tables/budget.csv",
     output:
-        png=report("{root}figures/fig10_budget.png", caption=caption("fig10_budget"), category="Figures"),
+        png=study_report("{root}figures/fig10_budget.png", "fig10_budget", "Figures"),
         pdf="{root}figures/fig10_budget.pdf",
     params:
         settings=lambda w: study.settings(of(w), parts={"rrt": ("k_max",)}),
@@ -125,7 +127,7 @@ rule survival:
     input:
         "{root}tables/survival.csv",
     output:
-        png=report("{root}figures/survival.png", caption=caption("survival"), category="Statistics"),
+        png=study_report("{root}figures/survival.png", "survival", "Statistics"),
         pdf="{root}figures/survival.pdf",
     params:
         settings=lambda w: study.settings(of(w), parts={"rrt": ("k_max",)}),
@@ -140,7 +142,7 @@ rule hull:
     input:
         "{root}tables/hull.csv",
     output:
-        png=report("{root}figures/hull.png", caption=caption("hull"), category="Statistics"),
+        png=study_report("{root}figures/hull.png", "hull", "Statistics"),
         pdf="{root}figures/hull.pdf",
     params:
         code=FIGURE_CODE,
@@ -154,7 +156,7 @@ rule fig11:
     input:
         primitives=fig11_inputs,
     output:
-        png=report("{root}figures/fig11.png", caption=caption("fig11"), category="Figures"),
+        png=study_report("{root}figures/fig11.png", "fig11", "Figures"),
         pdf="{root}figures/fig11.pdf",
     params:
         **robot_files(lambda w: list(fig11_rows(w.root))),
@@ -171,7 +173,7 @@ rule convergence:
     input:
         convergence_inputs,
     output:
-        png=report("{root}figures/convergence.png", caption=caption("convergence"), category="Supplementary"),
+        png=study_report("{root}figures/convergence.png", "convergence", "Supplementary"),
         pdf="{root}figures/convergence.pdf",
     params:
         code=FIGURE_CODE,

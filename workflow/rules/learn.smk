@@ -14,9 +14,7 @@ rule predefined:
         software=SOFTWARE,
     threads: config["threads"]
     resources:
-        runtime=runtime("predefined"),
-        mem_mb=memory,
-        **GPU,
+        **heavy("predefined"),
     log:
         "results/store/{key}/logs/predefined/{robot}.log",
     benchmark:
@@ -38,9 +36,7 @@ rule adapted:
         software=SOFTWARE,
     threads: config["threads"]
     resources:
-        runtime=runtime("adapted"),
-        mem_mb=memory,
-        **GPU,
+        **heavy("adapted"),
     group:
         "adapted"
     log:
@@ -63,9 +59,7 @@ rule taskbased:
         software=SOFTWARE,
     threads: config["threads"]
     resources:
-        runtime=runtime("taskbased"),
-        mem_mb=memory,
-        **GPU,
+        **heavy("taskbased"),
     group:
         "taskbased"
     log:

@@ -3,6 +3,8 @@
 
 
 rule model:
+    input:
+        ROBOT_INPUT,
     output:
         xml="results/store/{key}/models/{robot}.xml",
         schematic="results/store/{key}/models/{robot}.png",
@@ -18,6 +20,8 @@ rule model:
 
 
 rule scene:
+    input:
+        ROBOT_INPUT,
     output:
         "results/store/{key}/scenes/{robot}.xml",
     params:

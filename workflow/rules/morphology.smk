@@ -8,11 +8,12 @@ rule morphology_summary:
     input:
         sratio="{root}tables/sratio.csv",
         details=healthy_details,
+        robots=robot_inputs(lambda w: of(w)["robots"]),
     output:
-        summary=report("{root}summary.csv", caption=caption("morphology_summary"), category="Morphology"),
-        png=report("{root}morphology.png", caption=caption("morphology"), category="Morphology"),
+        summary=study_report("{root}summary.csv", "morphology_summary", "Morphology"),
+        png=study_report("{root}morphology.png", "morphology", "Morphology"),
         pdf="{root}morphology.pdf",
-        paired=report("{root}paired.csv", caption=caption("morphology_paired"), category="Morphology"),
+        paired=study_report("{root}paired.csv", "morphology_paired", "Morphology"),
     wildcard_constraints:
         root=study.MORPHOLOGY,
     params:
@@ -26,8 +27,10 @@ rule morphology_summary:
 
 
 rule morphology_gallery:
+    input:
+        robot_inputs(lambda w: of(w)["robots"]),
     output:
-        png=report("{root}gallery.png", caption=caption("morphology_gallery"), category="Morphology"),
+        png=study_report("{root}gallery.png", "morphology_gallery", "Morphology"),
         pdf="{root}gallery.pdf",
     wildcard_constraints:
         root=study.MORPHOLOGY,
@@ -45,3 +48,15 @@ rule morphology:
         [f"{study.MORPHOLOGY}{path}" for path in ("summary.csv", "paired.csv", "morphology.png", "gallery.png",
                                                    "study.json", *[f"tables/{name}.csv" for name in TABLES])],
         views(study.MORPHOLOGY),
+
+
+rule morphology_robot:
+    """A generated robot's file (modexp.morphology), written when a job reads it."""
+    output:
+        f"{morphology.FOLDER}/{{name}}.yaml",
+    wildcard_constraints:
+        name=f"{morphology.PREFIX}[0-9]+",
+    params:
+        text=lambda w: TO_WRITE[os.path.abspath(f"{morphology.FOLDER}/{w.name}.yaml")],
+    run:
+        write_text(output[0], params.text)

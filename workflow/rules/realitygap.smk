@@ -8,7 +8,7 @@ FIG12_SUPPLEMENT = ["results/figures/fig12_supplement.png"] if config["reality"]
 
 rule realitygap:
     output:
-        protected(report("results/tables/fig12.csv", caption=caption("fig12_table"), category="Tables")),
+        report("results/tables/fig12.csv", caption=caption("fig12_table"), category="Tables"),
     params:
         **REALITY_ROBOT,
         settings=lambda wildcards: settings(*REALITY_SETTINGS, scene=("start",)),
@@ -25,7 +25,7 @@ rule realitygap:
 
 rule realitygap_supplement:
     output:
-        protected(report("results/tables/fig12_supplement.csv", caption=caption("fig12_supplement_table"), category="Tables")),
+        report("results/tables/fig12_supplement.csv", caption=caption("fig12_supplement_table"), category="Tables"),
     params:
         **REALITY_ROBOT,
         settings=lambda wildcards: settings(*REALITY_SETTINGS, scene=("start",)),

@@ -4,6 +4,7 @@
 # paired comparisons on the same failure sets.
 SCENARIOS = [root for root in STUDIES.configs if root.startswith(study.SCENARIO_ROOT)]
 SCENARIO_NAMES = [root[len(study.SCENARIO_ROOT):-1] for root in SCENARIOS]
+COMPARED = f"{study.COMPARISON_ROOT}{study.comparison_name(config, workflow.overwrite_configfiles)}/"
 
 
 rule compare:
@@ -12,16 +13,20 @@ rule compare:
         sratio=[f"{root}tables/sratio.csv" for root in SCENARIOS],
         speed=[f"{root}tables/speed.csv" for root in SCENARIOS],
     output:
-        summary=report("results/scenarios/summary.csv", caption=caption("scenarios_summary"), category="Scenarios"),
-        paired=report("results/scenarios/paired.csv", caption=caption("scenarios_paired"), category="Scenarios"),
-        spread=report("results/scenarios/spread.csv", caption=caption("scenarios_spread"), category="Scenarios"),
-        png=report("results/scenarios/comparison.png", caption=caption("scenarios_comparison"), category="Scenarios"),
-        pdf="results/scenarios/comparison.pdf",
+        summary=report(f"{COMPARED}summary.csv", caption=caption("scenarios_summary"), category="Scenarios",
+                   subcategory=COMPARED),
+        paired=report(f"{COMPARED}paired.csv", caption=caption("scenarios_paired"), category="Scenarios",
+                   subcategory=COMPARED),
+        spread=report(f"{COMPARED}spread.csv", caption=caption("scenarios_spread"), category="Scenarios",
+                   subcategory=COMPARED),
+        png=report(f"{COMPARED}comparison.png", caption=caption("scenarios_comparison"), category="Scenarios",
+                   subcategory=COMPARED),
+        pdf=f"{COMPARED}comparison.pdf",
     params:
         names=" ".join(SCENARIO_NAMES),
         code=code_hash("cli:cmd_compare", package=PACKAGE),
     log:
-        "results/logs/compare.log",
+        f"{COMPARED}compare.log",
     shell:
         "modexp compare --summaries {input.summaries} --sratio {input.sratio} --speed {input.speed}"
         " --names {params.names} --out {output.summary} --paired {output.paired}"

@@ -1,0 +1,137 @@
+"""Results stored by what produced them (issue 34): on a finished smoke `scenarios` run, an
+ordinary edit of the scenario file (removing, reordering, renaming a scenario, moving its
+overlay into the base config) plans no learning or evaluation; comparisons of two scenario
+files live side by side; forcing a stage works; --report in either form; a dry run writes nothing."""
+
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT, snakemake
+from test_workflow import planned
+
+COMPUTED = {"model", "scene", "predefined", "adapted", "taskbased", "evaluate", "execute", "realitygap"}
+P3 = "pso: {iterations: 3}"
+WIDE = "scene: {obstacles: [{x: 10.0, y: 0.0, length: 1.0, width: 4.0, height: 2.0}]}"
+THREE = {"same": "{}", "p3": f"{{{P3}}}", "p3wide": f"{{{P3}, {WIDE}}}"}
+
+
+def scenario_file(path, scenarios: dict):
+    path.write_text("scenarios:\n" + "".join(f"  {name}: {overlay}\n" for name, overlay in scenarios.items()))
+    return path
+
+
+@pytest.fixture(scope="module")
+def scenario_study(smoke_study, tmp_path_factory):
+    """The smoke study with three scenarios run beside it: same, p3 (3 PSO iterations), p3wide (p3, a wider wall)."""
+    workdir = tmp_path_factory.mktemp("store") / "study"
+    shutil.copytree(smoke_study, workdir, symlinks=True)
+    overlay = scenario_file(workdir.parent / "three.yaml", THREE)
+    run = snakemake(workdir, "scenarios", overlays=[overlay])
+    assert run.returncode == 0, run.stderr[-3000:]
+    return workdir
+
+
+def plans_nothing_computed(workdir, *overlays, target="scenarios"):
+    jobs = planned(snakemake(workdir, "-n", target, overlays=overlays))
+    assert not COMPUTED & set(jobs), jobs
+    return jobs
+
+
+@pytest.mark.parametrize("edit", ["removed", "reordered", "renamed"])
+def test_an_edit_of_the_scenario_file_plans_no_learning_or_evaluation(scenario_study, tmp_path, edit):
+    scenarios = {"removed": {"same": THREE["same"], "p3wide": THREE["p3wide"]},
+                 "reordered": dict(reversed(list(THREE.items()))),
+                 "renamed": {"same": THREE["same"], "p3x": THREE["p3"], "p3wide": THREE["p3wide"]}}[edit]
+    plans_nothing_computed(scenario_study, scenario_file(tmp_path / "three.yaml", scenarios))
+
+
+def test_a_scenario_overlay_moved_into_the_base_config_plans_no_learning_or_evaluation(scenario_study, tmp_path):
+    base = tmp_path / "base.yaml"
+    base.write_text(P3 + "\n")
+    plans_nothing_computed(scenario_study, base, target="learn")
+
+
+def test_the_study_folder_links_to_the_store(scenario_study):
+    results = scenario_study / "results"
+    shown = results / "scenarios/p3/primitives/lizard/predefined.json"
+    assert shown.is_symlink() and shown.resolve().is_relative_to((results / "store").resolve())
+    assert (results / "primitives/lizard/predefined.json").resolve() == \
+        (results / "scenarios/same/primitives/lizard/predefined.json").resolve()  # same key, one file
+    assert shown.resolve() != (results / "primitives/lizard/predefined.json").resolve()
+    assert (results / "scenarios/p3wide/primitives/lizard/predefined.json").resolve() == shown.resolve()
+    assert "results/scenarios/p3/primitives/lizard/predefined.json" in (results / "scenarios/p3/stored/predefined.csv").read_text()
+
+
+def test_two_scenario_files_keep_both_comparisons(scenario_study, tmp_path):
+    workdir = tmp_path / "study"
+    shutil.copytree(scenario_study, workdir, symlinks=True)
+    first = workdir / "results/comparisons/three"
+    before = {p.name: p.read_bytes() for p in first.glob("*.*")}
+    assert {"summary.csv", "paired.csv", "spread.csv", "comparison.png"} <= set(before)
+    other = scenario_file(tmp_path / "other.yaml", {"same": THREE["same"], "p3": THREE["p3"]})
+    run = snakemake(workdir, "scenarios", overlays=[other])
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert (workdir / "results/comparisons/other/summary.csv").is_file()
+    assert {p.name: p.read_bytes() for p in first.glob("*.*")} == before
+
+
+def test_forcing_a_stage_reruns_it_and_what_follows(smoke_study):
+    jobs = planned(snakemake(smoke_study, "-n", "-R", "adapted"))
+    assert jobs["adapted"] == 6 and jobs["evaluate"] >= 5 and not {"predefined", "taskbased", "model"} & set(jobs), jobs
+
+
+def test_report_in_either_argument_form_describes_the_study_that_ran(smoke_study, tmp_path):
+    pages = []
+    for form in (["--report", str(tmp_path / "a.html")], [f"--report={tmp_path / 'b.html'}"]):
+        run = subprocess.run([sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory",
+                              str(smoke_study), "--cores", "1", *form], capture_output=True, text=True, cwd=ROOT)
+        assert run.returncode == 0, run.stderr[-3000:]
+        pages.append((tmp_path / form[-1].split("=")[-1].split("/")[-1]).read_text(errors="ignore"))
+    for html in pages:
+        assert "PSO (4 particles" in html and "PSO (20 particles" not in html
+
+
+def test_a_dry_run_in_a_fresh_folder_writes_no_file(tmp_path):
+    run = snakemake(tmp_path, "-n")
+    assert run.returncode == 0, run.stderr[-3000:]
+    written = [os.path.relpath(os.path.join(d, f), tmp_path) for d, _, files in os.walk(tmp_path) for f in files]
+    assert [f for f in written if not f.startswith(".snakemake")] == [], written
+
+
+def test_view_links_a_study_folder_to_the_store_and_keeps_a_result_it_would_lose(tmp_path, monkeypatch):
+    from modexp import study
+
+    monkeypatch.chdir(tmp_path)
+    stored = tmp_path / "results/store/0123456789abcdef/primitives/lizard/predefined.json"
+    stored.parent.mkdir(parents=True)
+    stored.write_text("learned")
+    pairs = [("results/primitives/lizard/predefined.json", str(stored.relative_to(tmp_path)))]
+    study.view(pairs, "results/stored/predefined.csv")
+    link = tmp_path / pairs[0][0]
+    assert link.is_symlink() and link.read_text() == "learned" and not os.path.isabs(os.readlink(link))
+    assert (tmp_path / "results/stored/predefined.csv").read_text().splitlines()[1] == ",".join(pairs[0])
+    link.unlink()
+    link.write_text("another result")  # a file of the layout before the store: not overwritten
+    with pytest.raises(OSError, match="snakemake migrate"):
+        study.view(pairs, "results/stored/predefined.csv")
+    assert link.read_text() == "another result"
+
+
+def test_migrate_moves_only_what_was_made_with_the_same_params(tmp_path):
+    from modexp import study
+    from modexp.config import ConfigError
+
+    old, new = tmp_path / "results/primitives/lizard/predefined.json", tmp_path / "results/store/k/primitives/x.json"
+    old.parent.mkdir(parents=True)
+    old.write_text("learned")
+    os.utime(old, (1000, 1000))
+    records = {str(old): ["settings", "code", "software", "robots"]}
+    with pytest.raises(ConfigError, match="nothing was moved"):
+        study.migrate([(old, new, ["settings", "other code"])], records.get)
+    assert old.is_file() and not new.exists()
+    assert study.migrate([(old, new, ["settings", "code"])], records.get) == [f"{old} -> {new}"]
+    assert new.read_text() == "learned" and new.stat().st_mtime == 1000 and not old.exists()
