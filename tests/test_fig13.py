@@ -105,7 +105,10 @@ def test_experiment_is_seeded_at_any_thread_count_and_records_both_modes(tiny):
     for case, group in runs.groupby("case"):
         first = group.groupby("run").plan_rollouts.agg(lambda plans: {p.split()[0] for p in plans})
         assert (first.map(len) == 1).all()  # each run's first plan is the same in every gap and mode
-    assert set(timing.plans) <= {"first", "replan"} and (timing.seconds_per_plan > 0).all()
+    assert set(timing.plans) <= {"first", "check", "replan"} and (timing.seconds_per_plan > 0).all()
+    assert set(replanned.stop) <= {"in_goal", "max_primitives", "no_plan", "turned_over", "diverged"}
+    assert (replanned.kept + replanned.replans <= replanned.primitives).all()
+    assert set(runs[runs["mode"] == "open_loop"].stop) <= {"plan_end", "turned_over", "diverged"}
 
 
 def test_the_gap_scales_the_spreads_and_the_heading_noise(smoke_config):

@@ -10,9 +10,11 @@ command noise and the localisation system's noise on position and heading.
 
 Open loop: the plan made in simulation from the start (the evaluation's run of the same seed)
 runs primitive after primitive on the physical robot. Replanning: after each primitive the
-localisation system measures the pivot's position and heading, RRT-MP plans again from there
-in simulation and the robot executes that plan's first primitive, until the measurement is
-within d_goal of the goal, `fig13.max_primitives` have run, or a plan has no step. A measured
+localisation system measures the pivot's position and heading and the planner starts again
+from there in simulation: the rest of its plan first, kept if it still reaches the goal from the
+measured pose, else a new RRT-MP tree (a replan); the robot executes the plan's next primitive,
+until the measurement is within d_goal of the goal, `fig13.max_primitives` have run, or a plan
+has no step. A measured
 pose becomes a simulation state as the state the planner predicted for the end of that
 primitive (its tree node: shape, height, joint angles and motion) moved in the plane so that
 its pivot sits at the measured position and heading: the localisation system sees the pose only.
@@ -230,14 +232,16 @@ def _plan_record(result) -> dict:
 
 
 def _run_row(case: Case, gap: float, mode: str, run: int, robots: int, ex: Execution, goal, d_goal, plans,
-             planned_end=None) -> dict:
+             planned_end=None, kept: int = 0, checks: int = 0, stop: str = "plan_end") -> dict:
     distance = float(np.linalg.norm(ex.end - goal))
     return {"case": case.name, "robot": case.robot, "strategy": case.strategy, "broken": case.broken,
             "scene": case.scene, "gap": gap, "mode": mode, "run": run, "physical": run % robots,
             "planned": plans[0]["reached"], "success": distance < d_goal and not (ex.turned_over or ex.diverged),
             "end_distance": distance,
             "end_offset": float(np.linalg.norm(ex.end - planned_end)) if planned_end is not None else np.nan,
-            "primitives": ex.primitives, "replans": len(plans) - 1, "robot_seconds": round(ex.seconds, 6),
+            "stop": "turned_over" if ex.turned_over else "diverged" if ex.diverged else stop,
+            "primitives": ex.primitives, "replans": len(plans) - 1, "kept": kept, "check_rollouts": checks,
+            "robot_seconds": round(ex.seconds, 6),
             "wall_contacts": ex.contacts, "turned_over": ex.turned_over, "diverged": ex.diverged,
             "rollouts_per_plan": float(np.mean([p["rollouts"] for p in plans])),
             "plan_rollouts": " ".join(str(p["rollouts"]) for p in plans)}
@@ -285,11 +289,12 @@ def run_case(case: Case, model_path: str, primitives_json: dict, settings: dict,
                                      [_plan_record(first[run])], end))
                 paths["executed"].append({"gap": gap, "mode": "open_loop", "run": run, "path": np.round(ex.path, 3).tolist()})
         if "replanning" in fig["modes"]:
-            live += [{"gap": gap, "run": run, "ex": execution(run, "replanning"), "result": first[run],
-                      "plans": [_plan_record(first[run])]} for run in runs]
+            live += [{"gap": gap, "run": run, "ex": execution(run, "replanning"), "plan": _plan_of(first[run], names),
+                      "plans": [_plan_record(first[run])], "kept": 0, "checks": 0} for run in runs]
     replanned = _replan(learner, x, failure, names, live, local, case, settings, timing)
     for r in replanned:
-        rows.append(_run_row(case, r["gap"], "replanning", r["run"], robots, r["ex"], goal, d_goal, r["plans"]))
+        rows.append(_run_row(case, r["gap"], "replanning", r["run"], robots, r["ex"], goal, d_goal, r["plans"],
+                             kept=r["kept"], checks=r["checks"], stop=r["stop"]))
         paths["executed"].append({"gap": r["gap"], "mode": "replanning", "run": r["run"],
                                   "path": np.round(r["ex"].path, 3).tolist()})
     for each in (learner, *drawn):
@@ -297,38 +302,81 @@ def run_case(case: Case, model_path: str, primitives_json: dict, settings: dict,
     return rows, paths, timing
 
 
+def _plan_of(result, names) -> tuple[list, list]:
+    """A planner's result as a robot follows it: its steps and the states it predicts after each."""
+    return result.plan(names), [result.tree.states[node] for node in result.plan_nodes[1:]]
+
+
+def rest_of_plan(learner: Learner, steps: list, failure: Failure, start: np.ndarray, goal, rrt: dict):
+    """The rest of the last plan from the measured pose, in simulation: kept, with the states it
+    now predicts, when every step stays feasible and it still reaches the goal (cut where the
+    pivot enters it, as the planner cuts); None otherwise. Returns also the rollouts it took."""
+    dt, kept, ends, state = learner.sim.model.opt.timestep, [], [], start
+    for k, step in enumerate(steps):
+        outcome = learner.simulate(np.ravel(step["params"])[None], failure, state, steps=int(round(step["tau"] / dt)))
+        if not outcome.feasible[0]:
+            return None, k + 1
+        inside = np.linalg.norm(outcome.pivot[0, 1:, :2] / learner.size - goal, axis=1) < rrt["d_goal"]
+        if not rrt["goal_on_path"]:
+            inside[:-1] = False
+        if inside.any():
+            arrived = int(np.flatnonzero(inside)[0]) + 1
+            kept.append(dict(step, tau=arrived * dt))
+            ends.append(outcome.states[0, arrived].copy())
+            return (kept, ends), k + 1
+        kept.append(step)
+        ends.append(outcome.end_state[0])
+        state = outcome.end_state[0]
+    return None, len(steps)
+
+
 def _replan(learner: Learner, x: np.ndarray, failure: Failure, names, live: list[dict], local: dict, case: Case,
             settings: dict, timing: list) -> list[dict]:
     """The replanning runs, all gaps together: each round every live run executes its plan's
-    first primitive on its physical robot and is measured; those not done plan again from the
-    measured pose, all their trees grown in lockstep."""
+    first primitive on its physical robot and is measured; from the measured pose the planner
+    first runs the rest of its plan in simulation and keeps it if it still reaches the goal (a
+    fresh tree each primitive would turn the robot from one side of the wall to the other), else
+    grows a new tree, all the new trees in lockstep."""
     fig, rrt, scene = settings["fig13"], local["rrt"], local["scene"]
     goal = np.array([scene["goal"]["x"], scene["goal"]["y"]])
     done = []
     while live:
-        jobs, going = [], []
+        jobs, going, checks, t0 = [], [], 0, time.perf_counter()
         for r in live:
-            result, ex = r["result"], r["ex"]
-            if len(result.plan_nodes) < 2 or not ex.run(result.plan(names)[0]):
-                done.append(r)  # no step to take (the tree did not grow), or turned over or diverged
+            ex, steps, ends = r["ex"], *r["plan"]
+            if not steps or not ex.run(steps[0]):
+                r["stop"] = "no_plan" if not steps else "fell"  # the tree did not grow; turned over or diverged
+                done.append(r)
                 continue
             pose = ex.measure()
             if np.linalg.norm(pose[:2] - goal) < rrt["d_goal"] or ex.primitives >= fig["max_primitives"]:
+                r["stop"] = "in_goal" if np.linalg.norm(pose[:2] - goal) < rrt["d_goal"] else "max_primitives"
                 done.append(r)
                 continue
-            start = at_pose(learner, result.tree.states[result.plan_nodes[1]], pose)
+            start = at_pose(learner, ends[0], pose)
+            kept, rollouts = rest_of_plan(learner, steps[1:], failure, start, goal, rrt)
+            checks += 1
+            r["checks"] += rollouts
+            if kept is not None:
+                r["plan"] = kept
+                r["kept"] += 1
+                going.append(r)
+                continue
             rng = np.random.default_rng(own_seed(settings, case, "replan", r["gap"], r["run"], len(r["plans"])))
-            jobs.append(grow(learner, x, failure, rng, local, start))
-            going.append(r)
+            jobs.append((r, grow(learner, x, failure, rng, local, start)))
+        if checks:
+            timing.append({"case": case.name, "plans": "check", "count": checks, "seconds": time.perf_counter() - t0})
         if jobs:
             t0 = time.perf_counter()
-            results = lockstep.run(learner, jobs)
+            results = lockstep.run(learner, [job for _, job in jobs])
             timing.append({"case": case.name, "plans": "replan", "count": len(jobs), "seconds": time.perf_counter() - t0})
-            log.info("fig13 %s: %d runs planned again, %d done", case.name, len(jobs), len(done))
-            for r, result in zip(going, results):
-                r["result"] = result
+            for (r, _), result in zip(jobs, results):
+                r["plan"] = _plan_of(result, names)
                 r["plans"].append(_plan_record(result))
-        live = going
+                going.append(r)
+        log.info("fig13 %s: %d runs planned again, %d kept their plan, %d done", case.name, len(jobs),
+                 len(going) - len(jobs), len(done))
+        live = sorted(going, key=lambda r: (fig["gaps"].index(r["gap"]), r["run"]))
     return sorted(done, key=lambda r: (fig["gaps"].index(r["gap"]), r["run"]))
 
 
@@ -339,7 +387,7 @@ def summary(runs: pd.DataFrame) -> pd.DataFrame:
     """Fig. 13's table: per case, gap size and mode, the success on the physical robots with its
     95 % Wilson interval beside the same runs' plans' success in simulation; medians over the
     runs of the end's distance to the goal, of how far it fell from the planned end (open loop),
-    of the replans and primitives, and of the robot minutes at the primitives' tau; each plan's
+    of the replans (new trees), the plans kept and the primitives, and of the robot minutes at the primitives' tau; each plan's
     rollouts (the planning's cost, machine-independent); the % of runs with a wall contact, turned
     over or diverged."""
     rows = []
@@ -350,7 +398,8 @@ def summary(runs: pd.DataFrame) -> pd.DataFrame:
         rows.append({**dict(zip(KEYS, key)), "runs": n, "successes": k, "success": 100.0 * k / n, "low": low,
                      "high": high, "planned_success": 100.0 * planned / n, "planned_low": plow, "planned_high": phigh,
                      "end_distance": group.end_distance.median(), "end_offset": group.end_offset.median(),
-                     "replans": group.replans.median(), "primitives": group.primitives.median(),
+                     "replans": group.replans.median(), "kept": group.kept.median(),
+                     "primitives": group.primitives.median(),
                      "rollouts_per_plan": float(np.median(plans)), "plans": len(plans),
                      "execution_minutes": group.robot_seconds.median() / 60.0,
                      "wall_contact": 100.0 * (group.wall_contacts > 0).mean(),
@@ -359,9 +408,9 @@ def summary(runs: pd.DataFrame) -> pd.DataFrame:
 
 
 def planning(timing: list[dict]) -> pd.DataFrame:
-    """The planning's wall time per case, for the plans from the start (each alone) and the
-    replans (grown in lockstep, the time of a round shared by its plans): machine-dependent, so
-    beside the results, never in them."""
+    """The planning's wall time per case, for the plans from the start (each alone), the checks
+    of a plan's rest and the replans (grown in lockstep, the time of a round shared by its
+    plans): machine-dependent, so beside the results, never in them."""
     frame = pd.DataFrame(timing, columns=["case", "plans", "count", "seconds"])
     table = frame.groupby(["case", "plans"], sort=False).agg(count=("count", "sum"), seconds=("seconds", "sum"))
     table["seconds_per_plan"] = table.seconds / table["count"]
