@@ -1,0 +1,323 @@
+"""What a study's run cost, from its work directory (issue 33, point 2).
+
+Reads the Snakemake benchmark files under WORKDIR/results in either layout (the store's
+`results/store/{key}/benchmarks/...` or the older `results/benchmarks/...`: a file is known by
+its path after `benchmarks/`), the Snakemake logs `WORKDIR/logs/run*.log` (one per start or
+resume), `logs/resumes.txt` (a line per start: time and commit) and the dry runs' job stats
+`logs/plan*.txt`. Writes a Markdown report (wall and CPU time per stage and robot against the
+estimate, peak memory, results/ on disk, progress, failed jobs with their cause, resumes and
+what they recomputed) and, beside it, a CSV of the per-stage table. It works on an unfinished
+run: the progress row says how far it is.
+
+  .venv/bin/python scripts/study_cost.py /work/full --out docs/full/cost.md
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as dt
+import os
+import re
+from pathlib import Path
+
+import pandas as pd
+
+# docs/timings.md, row "full study (estimate)": the paper study's learning (adapted, task-based)
+# and evaluation on 2 cores, projected from 16 level-3 jobs; the Fig. 12 stage is not in it.
+ESTIMATE_H = 16.1
+ESTIMATE_SOURCE = "docs/timings.md, full study (estimate): 16.1 h on 2 cores"
+ESTIMATED = ("adapted", "taskbased", "evaluate")  # the stages (rules) the estimate covers
+STAGE_ORDER = ("predefined", "adapted", "taskbased", "evaluate r", "evaluate a", "evaluate m")
+
+# A benchmark file's path after `benchmarks/` -> its stage, robot and failure set; first match wins.
+TAILS = [re.compile(p) for p in (
+    r"(?P<rule>evaluate)/(?P<robot>[^/]+)/(?P<strategy>[^/]+)/(?P<broken>[^/]+)",
+    r"(?P<rule>render)/(?P<what>plans)/(?P<robot>[^/]+)/(?P<strategy>[^/]+)/(?P<broken>[^/]+)",
+    r"(?P<rule>render)/(?P<what>[^/]+)/(?P<robot>[^/]+)/(?P<broken>[^/]+)",
+    r"(?P<rule>[^/]+)/(?P<robot>[^/]+)/(?P<broken>[^/]+)",
+    r"(?P<rule>[^/]+)/(?P<robot>[^/]+)",
+    r"(?P<rule>[^/]+)",
+)]
+JOB_START = re.compile(r"^(?:local)?rule (\S+):$")
+ERROR_START = re.compile(r"^Error in rule (\S+):$")
+FIELD = re.compile(r"^    (\w[\w ]*): (.*)$")
+WHEN = re.compile(r"^\[(\w{3} \w{3} +\d+ \d\d:\d\d:\d\d \d{4})\]$")
+PROGRESS = re.compile(r"^(\d+) of (\d+) steps \(")
+FINISHED = re.compile(r"^Finished job(?:id:)? (\d+)")
+CAUSE_LINES = 3  # last lines of a failed job's log quoted as its cause
+
+
+def describe(tail: str) -> dict:
+    """Stage (a rule, with the strategy or figure where one rule has several), robot and set of a
+    benchmark file, from its path after `benchmarks/` without `.tsv`."""
+    for pattern in TAILS:
+        m = pattern.fullmatch(tail)
+        if m:
+            g = m.groupdict()
+            stage = " ".join(x for x in (g["rule"], g.get("what"), g.get("strategy")) if x)
+            return {"rule": g["rule"], "stage": stage, "robot": g.get("robot") or "-",
+                    "broken": g.get("broken") or "-"}
+    raise ValueError(f"not a benchmark path: {tail}")
+
+
+def benchmark_files(results: Path) -> list[Path]:
+    """Every `*.tsv` under a `benchmarks/` folder of results/, each real file once (a link
+    to one seen elsewhere is not a second job)."""
+    seen, files = set(), []
+    for folder, dirs, names in os.walk(results):
+        dirs.sort()
+        for name in sorted(names):
+            path = Path(folder) / name
+            if name.endswith(".tsv") and "benchmarks" in path.relative_to(results).parts[:-1]:
+                real = path.resolve()
+                if real not in seen and real.is_file():
+                    seen.add(real)
+                    files.append(path)
+    return files
+
+
+def benchmarks(workdir: Path) -> pd.DataFrame:
+    """One row per job: its file, stage, robot, set and the last row of its benchmark file."""
+    results = workdir / "results"
+    rows = []
+    for path in benchmark_files(results):
+        parts = path.relative_to(results).parts
+        cut = len(parts) - parts[::-1].index("benchmarks")  # just after the last benchmarks/
+        row = pd.read_csv(path, sep="\t").iloc[-1]
+        rows.append({"file": path.relative_to(workdir).as_posix(), **describe("/".join(parts[cut:])[:-4]),
+                     **{k: pd.to_numeric(row.get(k), errors="coerce") for k in ("s", "cpu_time", "max_rss")}})
+    return pd.DataFrame(rows, columns=["file", "rule", "stage", "robot", "broken", "s", "cpu_time", "max_rss"])
+
+
+def stage_order(stage: str) -> tuple:
+    return (STAGE_ORDER.index(stage), "") if stage in STAGE_ORDER else (len(STAGE_ORDER), stage)
+
+
+def per_stage(jobs: pd.DataFrame) -> pd.DataFrame:
+    """Jobs, wall and CPU hours and peak memory per stage and robot, then the estimated stages'
+    sum and the total of all jobs."""
+    def summary(group: pd.DataFrame) -> dict:
+        peak = group["max_rss"].idxmax() if group["max_rss"].notna().any() else None
+        return {"jobs": len(group), "wall_s": round(group["s"].sum(), 2),
+                "wall_h": round(group["s"].sum() / 3600, 3), "cpu_h": round(group["cpu_time"].sum() / 3600, 3),
+                "max_rss_mb": None if peak is None else group.at[peak, "max_rss"],
+                "peak_job": None if peak is None else group.at[peak, "file"]}
+
+    rows = [{"stage": stage, "robot": robot, **summary(group)}
+            for (stage, robot), group in jobs.groupby(["stage", "robot"], sort=False)]
+    rows.sort(key=lambda r: (stage_order(r["stage"]), r["robot"]))
+    estimated = jobs[jobs["rule"].isin(ESTIMATED)]
+    if len(estimated):
+        rows.append({"stage": "estimated stages (" + ", ".join(ESTIMATED) + ")", "robot": "all", **summary(estimated)})
+    if len(jobs):
+        rows.append({"stage": "total", "robot": "all", **summary(jobs)})
+    return pd.DataFrame(rows, columns=["stage", "robot", "jobs", "wall_s", "wall_h", "cpu_h", "max_rss_mb", "peak_job"])
+
+
+def disk_size(results: Path) -> int:
+    """Bytes of the files under results/, like `du -sb` less the folders: links are not followed
+    (a link counts its own size, its target once where it lies under results/), a hard-linked
+    file counts once."""
+    seen, total = set(), 0
+    for folder, dirs, names in os.walk(results):
+        for name in names + [d for d in dirs if os.path.islink(Path(folder) / d)]:
+            st = os.lstat(Path(folder) / name)
+            if (st.st_dev, st.st_ino) not in seen:
+                seen.add((st.st_dev, st.st_ino))
+                total += st.st_size
+    return total
+
+
+def parse_log(path: Path) -> dict:
+    """A Snakemake log's "Error in rule" blocks (with the wildcards of the job's own block), the
+    jobs rerun for incomplete output, the jobs finished, its last progress line and its first
+    and last time."""
+    jobs, errors, incomplete, finished, times = [], [], [], 0, []
+    progress, block, listing = (None, None), None, False
+    for line in path.read_text(errors="replace").splitlines():
+        m = FIELD.match(line)
+        if block is not None and m:
+            block[m.group(1)] = m.group(2)
+            continue
+        if block is not None and line.startswith("        "):
+            continue  # a shell command's lines
+        if listing and line.startswith((" ", "\t")) and line.strip():
+            incomplete.append({"rule": "", "what": line.strip()})
+            continue
+        block, listing = None, line.startswith("Incomplete files:")
+        if m := JOB_START.match(line):
+            block = {"rule": m.group(1)}
+            jobs.append(block)
+        elif m := ERROR_START.match(line):
+            block = {"rule": m.group(1)}
+            errors.append(block)
+        elif m := WHEN.match(line):
+            times.append(dt.datetime.strptime(m.group(1), "%a %b %d %H:%M:%S %Y"))
+        elif m := PROGRESS.match(line):
+            progress = (int(m.group(1)), int(m.group(2)))
+        elif FINISHED.match(line):
+            finished += 1
+    incomplete += [{"rule": b["rule"], "what": b.get("wildcards") or b.get("output", "")}
+                   for b in jobs if "Incomplete output files" in b.get("reason", "")]
+    by_id = {b.get("jobid"): b for b in jobs}
+    unique = {}
+    for e in errors:  # Snakemake repeats an error at the end of the log
+        unique.setdefault((e["rule"], e.get("jobid")), {**by_id.get(e.get("jobid"), {}), **e})
+    return {"errors": list(unique.values()), "incomplete": incomplete, "finished": finished,
+            "progress": progress, "start": min(times, default=None), "end": max(times, default=None)}
+
+
+def cause(workdir: Path, logs: str) -> str:
+    """The last lines of a failed job's log, which say why it stopped."""
+    lines = []
+    for name in logs.split(" (check log")[0].split(", "):
+        log = workdir / name.strip()
+        if log.is_file():
+            lines += [x.strip() for x in log.read_text(errors="replace").splitlines() if x.strip()]
+        else:
+            lines.append(f"({name.strip()}: no such file)")
+    return " / ".join(lines[-CAUSE_LINES:])
+
+
+def parse_plan(path: Path) -> dict:
+    """A dry run's job counts per rule and its total: Snakemake's "Job stats" table, or a
+    sentence naming "N jobs (total)" and "N rule" (a start recorded by hand)."""
+    text = path.read_text()
+    rows = re.findall(r"^(\w+)\s+(\d+)$", text, flags=re.M)
+    if rows:
+        return {rule: int(n) for rule, n in rows}
+    counts = {rule: int(n) for n, rule in re.findall(r"(\d+) ([a-z_]+)(?=,|\.|$)", text, flags=re.M)}
+    total = re.search(r"(\d+) jobs \(total\)", text)
+    if total:
+        counts["total"] = int(total.group(1))
+    return counts
+
+
+def numbered(workdir: Path, pattern: str) -> dict[int, Path]:
+    """logs/run{n}.log or logs/plan{n}.txt by n."""
+    found = {}
+    for path in (workdir / "logs").glob(pattern.format(n="*")):
+        m = re.fullmatch(pattern.format(n=r"(\d+)").replace(".", r"\."), path.name)
+        if m:
+            found[int(m.group(1))] = path
+    return dict(sorted(found.items()))
+
+
+def resumes(workdir: Path, logs: dict[int, dict]) -> pd.DataFrame:
+    """Each start (resumes.txt), its plan (what it had to compute) and what its run did: jobs
+    finished, failed and rerun as incomplete."""
+    starts = {}
+    text = workdir / "logs" / "resumes.txt"
+    for line in text.read_text().splitlines() if text.is_file() else []:
+        if m := re.match(r"resume (\d+) at (\S+) from (\S+)", line):
+            starts[int(m.group(1))] = {"at": m.group(2), "commit": m.group(3)}
+    plans = numbered(workdir, "plan{n}.txt")
+    rows = []
+    for n in sorted(set(starts) | set(plans) | set(logs)):
+        plan = parse_plan(plans[n]) if n in plans else {}
+        log = logs.get(n, {})
+        done, of = log.get("progress", (None, None))
+        rows.append({"start": n, "at": starts.get(n, {}).get("at"), "commit": starts.get(n, {}).get("commit"),
+                     "planned": plan.get("total", of),
+                     "plan per rule": ", ".join(f"{r} {c}" for r, c in sorted(plan.items()) if r != "total"),
+                     "done": done, "finished": log.get("finished"), "failed": len(log.get("errors", [])),
+                     "rerun incomplete": "; ".join(f"{i['rule']} {i['what']}".strip() for i in log.get("incomplete", [])),
+                     "first log time": log.get("start"), "last log time": log.get("end")})
+    return pd.DataFrame(rows, columns=["start", "at", "commit", "planned", "plan per rule", "done", "finished",
+                                       "failed", "rerun incomplete", "first log time", "last log time"])
+
+
+def failures(workdir: Path, logs: dict[int, dict]) -> pd.DataFrame:
+    """Every failed job of every run, with the cause its log gives."""
+    rows = [{"run": n, "rule": e["rule"], "jobid": e.get("jobid"),
+             "wildcards or output": e.get("wildcards") or e.get("output", ""),
+             "log": e.get("log", "").split(" (check log")[0],
+             "cause": cause(workdir, e.get("log", "")) if e.get("log") else ""}
+            for n, log in logs.items() for e in log["errors"]]
+    return pd.DataFrame(rows, columns=["run", "rule", "jobid", "wildcards or output", "log", "cause"])
+
+
+def progress(starts: pd.DataFrame) -> tuple[int | None, int | None]:
+    """(jobs done, jobs planned) of the study: the first start's plan less what the last start
+    still had to do (its plan less the jobs its run has done)."""
+    if starts.empty or pd.isna(starts["planned"].iloc[0]):
+        return None, None
+    first, last = starts.iloc[0], starts.iloc[-1]
+    done = 0 if pd.isna(last["done"]) else int(last["done"])
+    return max(int(first["planned"]) - (int(last["planned"]) - done), 0), int(first["planned"])
+
+
+def markdown(frame: pd.DataFrame) -> str:
+    """A frame as a Markdown table (pandas' to_markdown needs tabulate, which the project lacks)."""
+    def cell(x) -> str:
+        return "" if x is None or (isinstance(x, float) and pd.isna(x)) else str(x).replace("|", "\\|")
+
+    lines = ["| " + " | ".join(frame.columns) + " |", "|" + " --- |" * len(frame.columns)]
+    lines += ["| " + " | ".join(cell(x) for x in row) + " |" for row in frame.itertuples(index=False)]
+    return "\n".join(lines)
+
+
+def report(workdir: Path) -> tuple[str, pd.DataFrame]:
+    """The Markdown report and the per-stage table."""
+    results = workdir / "results"
+    if not results.is_dir():
+        raise SystemExit(f"{workdir}: no results/ folder; not a study's work directory")
+    logs = {n: parse_log(path) for n, path in numbered(workdir, "run{n}.log").items()}
+    jobs, starts = benchmarks(workdir), resumes(workdir, logs)
+    table, fails = per_stage(jobs), failures(workdir, logs)
+    done, planned = progress(starts)
+    size = disk_size(results)
+    plans = numbered(workdir, "plan{n}.txt")
+    first_plan = parse_plan(next(iter(plans.values()))) if plans else {}
+    measured = jobs["rule"].value_counts()
+    per_rule = ", ".join(f"{rule} {measured.get(rule, 0)} of {n}" for rule, n in sorted(first_plan.items())
+                         if rule != "total")
+    commits = list(dict.fromkeys(starts["commit"].dropna()))
+    read = ([f"{len(jobs)} benchmark files under {results}"]
+            + [str(p) for p in sorted((workdir / "logs").glob("*")) if p.is_file()])
+    last = starts["last log time"].dropna().max()
+    out = [f"# Cost of the study in {workdir}", "",
+           f"Ran from commit {', then '.join(commits) or 'unknown (no logs/resumes.txt)'}. "
+           f"Made at {dt.datetime.now(dt.timezone.utc):%Y-%m-%dT%H:%M:%SZ} by `scripts/study_cost.py` from: "
+           + "; ".join(read) + "." + (f" The logs' last time: {last}." if last is not None and pd.notna(last) else ""), ""]
+    total = table[table["stage"] == "total"]
+    estimated = table[table["stage"].str.startswith("estimated")]
+    out += ["## Summary", "", markdown(pd.DataFrame([
+        ("jobs done of planned", f"{done} of {planned}" if planned else "unknown (no plan file)"),
+        ("jobs with a benchmark file", len(jobs)),
+        ("of the first start's plan, per rule", per_rule or "no plan per rule"),
+        ("wall time, all jobs", f"{total['wall_h'].iloc[0]:.2f} h" if len(total) else "0 h"),
+        ("wall time, the estimated stages", (f"{estimated['wall_h'].iloc[0]:.2f} h against {ESTIMATE_H} h estimated "
+                                             f"({estimated['wall_h'].iloc[0] / ESTIMATE_H:.0%}; {ESTIMATE_SOURCE})")
+         if len(estimated) else f"none yet ({ESTIMATE_SOURCE})"),
+        ("CPU time, all jobs", f"{total['cpu_h'].iloc[0]:.2f} h" if len(total) else "0 h"),
+        ("peak memory (max_rss)", f"{total['max_rss_mb'].iloc[0]} MB, {total['peak_job'].iloc[0]}" if len(total) else ""),
+        ("results/ on disk", f"{size / 1e6:.1f} MB ({size:,} bytes)"),
+        ("failed jobs", len(fails)),
+    ], columns=["what", "value"])), "",
+        "## Wall time per stage and robot", "",
+        "Sums of the jobs' wall seconds (`s`) and CPU seconds (`cpu_time`) in their benchmark files; "
+        "one job at a time on 2 cores, so the wall sum is the run's time.", "",
+        markdown(table), "", "## Failed jobs", "",
+        markdown(fails) if len(fails) else "None.", "", "## Starts and resumes", "",
+        "Planned: the dry run's jobs before the start (logs/plan{n}.txt); finished, failed and rerun "
+        "as incomplete: from its Snakemake log (logs/run{n}.log).", "",
+        markdown(starts) if len(starts) else "No logs.", ""]
+    return "\n".join(out), table
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
+    ap.add_argument("workdir", type=Path, help="the study's work directory (with results/ and logs/)")
+    ap.add_argument("--out", type=Path, required=True, help="the Markdown report; the CSV goes beside it")
+    args = ap.parse_args()
+    text, table = report(args.workdir)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(text)
+    table.to_csv(args.out.with_suffix(".csv"), index=False)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
