@@ -129,9 +129,37 @@ def test_migrate_moves_only_what_was_made_with_the_same_params(tmp_path):
     old.parent.mkdir(parents=True)
     old.write_text("learned")
     os.utime(old, (1000, 1000))
-    records = {str(old): ["settings", "code", "software", "robots"]}
+    records = {str(old): [repr(p) for p in ("settings", "code", "software", "robots")]}  # as Snakemake records them
     with pytest.raises(ConfigError, match="nothing was moved"):
         study.migrate([(old, new, ["settings", "other code"])], records.get)
     assert old.is_file() and not new.exists()
     assert study.migrate([(old, new, ["settings", "code"])], records.get) == [f"{old} -> {new}"]
     assert new.read_text() == "learned" and new.stat().st_mtime == 1000 and not old.exists()
+
+
+def test_a_study_of_the_layout_before_the_store_migrates_recomputing_nothing(smoke_study, tmp_path):
+    """The smoke study put back in the layout before the store (each file where the study shows
+    it, with Snakemake's record of it as that layout wrote it: software mujoco and numpy only),
+    then `snakemake migrate`: it moves them into the store, and nothing is computed again."""
+    import json
+
+    from modexp import study
+    from modexp.config import load
+
+    workdir = tmp_path / "study"
+    shutil.copytree(smoke_study, workdir, symlinks=True)
+    config = load(ROOT, ROOT / "config/smoke.yaml")
+    new, legacy = (repr(study.software(config, names)) for names in (study.SOFTWARE, study.LEGACY_SOFTWARE))
+    metadata = str(workdir / ".snakemake/metadata")
+    for table in (workdir / "results/stored").glob("*.csv"):
+        for line in table.read_text().splitlines()[1:]:
+            shown, stored = line.split(",")
+            (workdir / shown).unlink()
+            (workdir / stored).rename(workdir / shown)
+            record = json.loads(study.record_path(stored, metadata).read_text())
+            record["params"] = [legacy if p == new else p for p in record["params"]]
+            study.record_path(shown, metadata).write_text(json.dumps(record))
+        table.unlink()
+    moved = snakemake(workdir, "migrate")
+    assert moved.returncode == 0 and "migrate: moved" in moved.stdout + moved.stderr, moved.stderr[-3000:]
+    plans_nothing_computed(workdir, target="all")

@@ -276,27 +276,49 @@ def view(pairs, out) -> None:
     write_text(out, "path,stored\n" + "".join(f"{mine},{target}\n" for mine, target in pairs))
 
 
-def migrate(moves, recorded) -> list[str]:
+def recorded_params(path: str, metadata: str = ".snakemake/metadata") -> list[str] | None:
+    """The params Snakemake recorded for an output (their reprs), read from its metadata folder
+    as Snakemake 9 lays it out (the path, URL-safe base64, split where a name grows too long)."""
+    record = record_path(path, metadata)
+    return json.loads(record.read_text()).get("params") if record.is_file() else None
+
+
+def record_path(path: str, metadata: str = ".snakemake/metadata") -> Path:
+    """Where Snakemake 9 keeps an output's record (persistence/file.py: the path in URL-safe
+    base64, split into folders where a name would pass the file system's longest)."""
+    import base64
+    import os
+
+    name = base64.urlsafe_b64encode(path.encode()).decode()
+    longest = (os.pathconf(metadata, "PC_NAME_MAX") if Path(metadata).is_dir() else 255) or 255
+    parts = [name[i:i + longest - 1] for i in range(0, len(name), longest - 1)]
+    return Path(metadata, *["@" + part for part in parts[:-1]], parts[-1])
+
+
+def migrate(moves, recorded=recorded_params) -> list[str]:
     """Move results of the layout before the store to their stored place, recomputing nothing.
     `moves`: (old, stored, the params the stored job has); an old file moves only when
     Snakemake's record of it (`recorded(path)`: its params) holds those params, i.e. it was made
     with the same settings, code and software. Nothing moves if any file is refused."""
     import shutil
 
-    todo, refused = [], []
+    todo, refused = {}, []  # by the stored file: studies that share a stage name it more than once
     for old, target, params in moves:
         old, target = Path(old), Path(target)
-        if target.exists() or not old.is_file() or old.is_symlink():
+        if target.exists() or target in todo or not old.is_file() or old.is_symlink():
             continue
         record = recorded(str(old))
-        (todo if record is not None and set(params) <= set(record) else refused).append((old, target))
+        if record is not None and set(map(repr, params)) <= set(record):
+            todo[target] = old
+        else:
+            refused.append((old, target))
     if refused:
         raise ConfigError(f"migrate: {len(refused)} files have no record of being made with this config's settings,"
                           f" code and software (first: {refused[0][0]}); nothing was moved")
-    for old, target in todo:
+    for target, old in todo.items():
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.move(old, target)  # keeps its modification time: nothing downstream looks newer
-    return [f"{old} -> {target}" for old, target in todo]
+    return [f"{old} -> {target}" for target, old in todo.items()]
 
 
 EXECUTION = ("threads",)  # how a study runs, not what it computes

@@ -65,5 +65,5 @@ rule migrate:
     run:
         moves = [(old, new, legacy_params(root, stage)) for root in STUDIES.configs for stage in VIEWED
                  for (_, new), (_, old) in zip(shown(root, stage), shown(root, stage, STUDIES.legacy_path))]
-        moved = study.migrate(moves, workflow.persistence.params)
+        moved = study.migrate(moves)
         print(f"migrate: moved {len(moved)} files into {study.STORE}", *moved, sep="\n")
