@@ -12,9 +12,10 @@ Open loop: the plan made in simulation from the start (the evaluation's run of t
 runs primitive after primitive on the physical robot. Replanning: after each primitive the
 localisation system measures the pivot's position and heading and the planner starts again
 from there in simulation: the rest of its plan first, kept if it still reaches the goal from the
-measured pose, else a new RRT-MP tree (a replan); the robot executes the plan's next primitive,
-until the measurement is within d_goal of the goal, `fig13.max_primitives` have run, or a plan
-has no step. A measured
+measured pose, else a new RRT-MP tree (a replan; one that does not grow leaves the robot the
+old plan's rest); the robot executes the plan's next primitive, until the measurement is
+within d_goal less twice the localisation's error of the goal (the radius it replans to, so
+that it stops within d_goal in truth), `fig13.max_primitives` have run, or no plan has a step. A measured
 pose becomes a simulation state as the state the planner predicted for the end of that
 primitive (its tree node: shape, height, joint angles and motion) moved in the plane so that
 its pivot sits at the measured position and heading: the localisation system sees the pose only.
@@ -290,7 +291,7 @@ def run_case(case: Case, model_path: str, primitives_json: dict, settings: dict,
                 paths["executed"].append({"gap": gap, "mode": "open_loop", "run": run, "path": np.round(ex.path, 3).tolist()})
         if "replanning" in fig["modes"]:
             live += [{"gap": gap, "run": run, "ex": execution(run, "replanning"), "plan": _plan_of(first[run], names),
-                      "plans": [_plan_record(first[run])], "kept": 0, "checks": 0} for run in runs]
+                      "plans": [_plan_record(first[run])], "kept": 0, "checks": 0, "rest": ([], [])} for run in runs]
     replanned = _replan(learner, x, failure, names, live, local, case, settings, timing)
     for r in replanned:
         rows.append(_run_row(case, r["gap"], "replanning", r["run"], robots, r["ex"], goal, d_goal, r["plans"],
@@ -300,6 +301,16 @@ def run_case(case: Case, model_path: str, primitives_json: dict, settings: dict,
     for each in (learner, *drawn):
         each.sim.close()
     return rows, paths, timing
+
+
+def aimed(local: dict, settings: dict, gap: float) -> dict:
+    """The planner's settings for replanning at a gap size: the robot stops when the measured
+    pose is within d_goal less twice the localisation's error (at least half of d_goal), and
+    plans to that radius, so that where it stops is within d_goal in truth."""
+    error = settings["reality"]["perturbation"]["measurement_noise"] * gap / settings["module"]["size"]
+    out = copy.deepcopy(local)
+    out["rrt"]["d_goal"] = max(local["rrt"]["d_goal"] - 2 * error, local["rrt"]["d_goal"] / 2)
+    return out
 
 
 def _plan_of(result, names) -> tuple[list, list]:
@@ -337,8 +348,9 @@ def _replan(learner: Learner, x: np.ndarray, failure: Failure, names, live: list
     first runs the rest of its plan in simulation and keeps it if it still reaches the goal (a
     fresh tree each primitive would turn the robot from one side of the wall to the other), else
     grows a new tree, all the new trees in lockstep."""
-    fig, rrt, scene = settings["fig13"], local["rrt"], local["scene"]
+    fig, scene = settings["fig13"], local["scene"]
     goal = np.array([scene["goal"]["x"], scene["goal"]["y"]])
+    aims = {gap: aimed(local, settings, gap) for gap in fig["gaps"]}
     done = []
     while live:
         jobs, going, checks, t0 = [], [], 0, time.perf_counter()
@@ -348,13 +360,16 @@ def _replan(learner: Learner, x: np.ndarray, failure: Failure, names, live: list
                 r["stop"] = "no_plan" if not steps else "fell"  # the tree did not grow; turned over or diverged
                 done.append(r)
                 continue
+            aim = aims[r["gap"]]
             pose = ex.measure()
-            if np.linalg.norm(pose[:2] - goal) < rrt["d_goal"] or ex.primitives >= fig["max_primitives"]:
-                r["stop"] = "in_goal" if np.linalg.norm(pose[:2] - goal) < rrt["d_goal"] else "max_primitives"
+            inside = np.linalg.norm(pose[:2] - goal) < aim["rrt"]["d_goal"]
+            if inside or ex.primitives >= fig["max_primitives"]:
+                r["stop"] = "in_goal" if inside else "max_primitives"
                 done.append(r)
                 continue
             start = at_pose(learner, ends[0], pose)
-            kept, rollouts = rest_of_plan(learner, steps[1:], failure, start, goal, rrt)
+            r["rest"] = (steps[1:], ends[1:])
+            kept, rollouts = rest_of_plan(learner, steps[1:], failure, start, goal, aim["rrt"])
             checks += 1
             r["checks"] += rollouts
             if kept is not None:
@@ -363,7 +378,7 @@ def _replan(learner: Learner, x: np.ndarray, failure: Failure, names, live: list
                 going.append(r)
                 continue
             rng = np.random.default_rng(own_seed(settings, case, "replan", r["gap"], r["run"], len(r["plans"])))
-            jobs.append((r, grow(learner, x, failure, rng, local, start)))
+            jobs.append((r, grow(learner, x, failure, rng, aim, start)))
         if checks:
             timing.append({"case": case.name, "plans": "check", "count": checks, "seconds": time.perf_counter() - t0})
         if jobs:
@@ -371,7 +386,9 @@ def _replan(learner: Learner, x: np.ndarray, failure: Failure, names, live: list
             results = lockstep.run(learner, [job for _, job in jobs])
             timing.append({"case": case.name, "plans": "replan", "count": len(jobs), "seconds": time.perf_counter() - t0})
             for (r, _), result in zip(jobs, results):
-                r["plan"] = _plan_of(result, names)
+                # a tree that did not grow (every step from the pose infeasible, as when the
+                # robot leans on the wall) leaves the robot its old plan's rest, if any
+                r["plan"] = _plan_of(result, names) if result.plan_nodes[1:] else r["rest"]
                 r["plans"].append(_plan_record(result))
                 going.append(r)
         log.info("fig13 %s: %d runs planned again, %d kept their plan, %d done", case.name, len(jobs),
