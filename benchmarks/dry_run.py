@@ -1,6 +1,8 @@
 """CPU time of the paper study's dry run (3,000 jobs planned and printed), this checkout against
 another (e.g. a worktree of an earlier commit), side by side in one run, each in a fresh folder:
-every SLURM job and every `-n` pays the workflow's start.
+every SLURM job and every `-n` pays the workflow's start. Beside them, Snakemake's own floor: a
+trivial workflow of as many jobs (600 sets: two learning and three evaluation jobs each, one
+input function and one params function a job, as the study's).
 
     python benchmarks/dry_run.py --baseline /path/to/other/checkout [--repeats 3]
 """
@@ -13,6 +15,25 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+
+
+FLOOR = """
+N = range(600)
+rule all:
+    input: expand("t/{s}/{i}.csv", i=N, s=list("ram")), expand("l/{k}/{i}.json", i=N, k=list("at"))
+rule learn:
+    output: "l/{k}/{i}.json"
+    params: settings=lambda w: w.k
+    shell: "touch {output}"
+rule evaluate:
+    input: model="m.xml", primitives=lambda w: f"l/{'a' if w.s == 'a' else 't'}/{w.i}.json"
+    output: "t/{s}/{i}.csv"
+    params: settings=lambda w: w.s
+    shell: "touch {output}"
+rule model:
+    output: "m.xml"
+    shell: "touch {output}"
+"""
 
 
 def dry_run_cpu(checkout: Path) -> tuple[float, float, int]:
@@ -41,10 +62,13 @@ def main() -> None:
     args = parser.parse_args()
     if not (args.baseline / "Snakefile").is_file():
         sys.exit(f"--baseline {args.baseline}: no Snakefile there")
-    runs = {"baseline": [], "this checkout": []}
-    for _ in range(args.repeats):  # interleaved, so a change of the machine's load falls on both
-        runs["baseline"].append(dry_run_cpu(args.baseline))
-        runs["this checkout"].append(dry_run_cpu(ROOT))
+    runs = {"baseline": [], "this checkout": [], "Snakemake's floor": []}
+    with tempfile.TemporaryDirectory() as floor:
+        (Path(floor) / "Snakefile").write_text(FLOOR)
+        for _ in range(args.repeats):  # interleaved, so a change of the machine's load falls on all
+            runs["baseline"].append(dry_run_cpu(args.baseline))
+            runs["this checkout"].append(dry_run_cpu(ROOT))
+            runs["Snakemake's floor"].append(dry_run_cpu(Path(floor)))
     best = {}
     for name, measured in runs.items():
         cpu, wall, jobs = min(measured)

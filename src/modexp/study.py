@@ -11,6 +11,7 @@ scenarios; each study's folder shows its stored files as links (`view`, docs/out
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import math
@@ -86,14 +87,17 @@ LEGACY_SOFTWARE = ("mujoco", "numpy")  # what the layout before the store record
 def software(config: dict, names=SOFTWARE) -> str:
     """The versions of the packages whose numbers a simulating stage's results depend on: a
     new one reruns them (a rule's param, and part of the stage's key), and the results record them."""
-    names = [*names] + (["mujoco-warp", "warp-lang"] if config["physics"]["backend"] == "warp" else [])
-    versions = {}
-    for name in names:
-        try:
-            versions[name] = metadata.version(name)
-        except metadata.PackageNotFoundError:
-            versions[name] = None
-    return json.dumps(versions, sort_keys=True)
+    names = (*names, *(("mujoco-warp", "warp-lang") if config["physics"]["backend"] == "warp" else ()))
+    return json.dumps({name: _version(name) for name in names}, sort_keys=True)
+
+
+@functools.cache
+def _version(name: str) -> str | None:
+    """An installed package's version, looked up once a process (every stage's key asks)."""
+    try:
+        return metadata.version(name)
+    except metadata.PackageNotFoundError:
+        return None
 
 
 def scenario_configs(config: dict, root: Path, overlays_given: dict) -> dict[str, dict]:

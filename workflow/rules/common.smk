@@ -94,12 +94,14 @@ def stage_code(stage):
     return STUDIES.code[study.STAGES[stage].command]
 
 
-def held(stage, **fixed):
-    """An input function: where the job's study finds a stage's output (study.Studies.path)."""
+def held(**stages):
+    """An input function (to unpack): where the job's study finds each named stage's output
+    (study.Studies.path), e.g. held(model="scene", primitives="primitives"); one function a
+    job, as Snakemake's call of each is dear over 3,000 jobs."""
     def find(wildcards):
-        values = {**{k: v for k, v in wildcards.items() if k in ("robot", "broken", "strategy")}, **fixed}
-        return STUDIES.path(root_of(wildcards), stage, values["robot"], values.get("broken", "none"),
-                            values.get("strategy"))
+        root = root_of(wildcards)
+        robot, broken, strategy = wildcards.robot, wildcards.get("broken", "none"), wildcards.get("strategy")
+        return {name: STUDIES.path(root, stage, robot, broken, strategy) for name, stage in stages.items()}
     return find
 
 

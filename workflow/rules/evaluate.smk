@@ -4,8 +4,7 @@
 
 rule evaluate:
     input:
-        model=held("scene"),
-        primitives=held("primitives"),
+        unpack(held(model="scene", primitives="primitives")),
     output:
         trials="results/store/{key}/trials/{robot}/{strategy}/{broken}.csv",
         details="results/store/{key}/trials/{robot}/{strategy}/{broken}.json",
@@ -32,8 +31,7 @@ rule evaluate:
 
 rule execute:
     input:
-        model=held("model"),
-        primitives=held("primitives"),
+        unpack(held(model="model", primitives="primitives")),
     output:
         "results/store/{key}/primitives/{robot}/executed/{strategy}/{broken}.json",
     wildcard_constraints:

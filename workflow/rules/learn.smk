@@ -5,7 +5,7 @@
 
 rule predefined:
     input:
-        model=held("model"),
+        unpack(held(model="model")),
     output:
         "results/store/{key}/primitives/{robot}/predefined.json",
     params:
@@ -26,8 +26,7 @@ rule predefined:
 
 rule adapted:
     input:
-        model=held("model"),
-        start=held("predefined"),
+        unpack(held(model="model", start="predefined")),
     output:
         "results/store/{key}/primitives/{robot}/adapted/{broken}.json",
     params:
@@ -50,7 +49,7 @@ rule adapted:
 
 rule taskbased:
     input:
-        model=held("model"),
+        unpack(held(model="model")),
     output:
         "results/store/{key}/primitives/{robot}/taskbased/{broken}.json",
     params:
