@@ -71,7 +71,23 @@ def test_summary_closest_missed_is_the_median_over_the_missed_runs():
     assert without["closest_missed"].isna().all()
     pd.testing.assert_frame_equal(without.drop(columns="closest_missed"), full.drop(columns="closest_missed"))
     assert list(without.columns) == ["robot", "level", "strategy", "sets", "share_100", "share_100_low",
-                                     "share_100_high", "share_50", "mean_sratio", "median_speed", "closest_missed"]
+                                     "share_100_high", "share_50", "mean_sratio", "median_speed", "closest_missed",
+                                     "edge_start", "edge_later"]
+
+
+def test_summary_edge_lengths_from_the_start_and_from_later_nodes():
+    """A tree's edges from its root and from later nodes, pooled per robot, level and strategy."""
+    tree = {"pivot": [[0, 0], [3, 4], [0, 2], [3, 5], [5, 5]], "parent": [-1, 0, 0, 1, 3]}
+    details = [{"robot": "q", "strategy": "r", "broken": "none", "tree": tree},
+               {"robot": "q", "strategy": "a", "broken": "none", "tree": None}]
+    edges = sratio.edge_lengths(details)
+    assert sorted(edges[edges.from_start].length) == [2.0, 5.0] and sorted(edges[~edges.from_start].length) == [1.0, 2.0]
+    table = pd.DataFrame([{"robot": "q", "strategy": s, "level": 0, "broken": "none", "runs": 1, "successes": 1,
+                           "mean_iterations": 1.0, "sratio": 100.0} for s in ("r", "a")])
+    speed = pd.DataFrame([{"robot": "q", "strategy": s, "level": 0, "speed": 1.0} for s in ("r", "a")])
+    summary = sratio.summary(table, speed, None, edges).set_index("strategy")
+    assert summary.loc["r", ["edge_start", "edge_later"]].tolist() == [3.5, 1.5]
+    assert summary.loc["a", ["edge_start", "edge_later"]].isna().all()  # no tree saved
 
 
 def test_speeds_count_infeasible_primitives_as_zero():

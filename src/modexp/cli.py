@@ -151,7 +151,8 @@ def cmd_tables(args) -> None:
     speed = sratio.speeds(details)
     rrt = _settings(args.settings)["rrt"]
     k_max, k_ext = rrt["k_max"], k_extended(rrt)
-    tables = {"sratio": table, "summary": sratio.summary(table, speed, trials), "fig10": sratio.curve(table), "speed": speed,
+    summary = sratio.summary(table, speed, trials, sratio.edge_lengths(details))
+    tables = {"sratio": table, "summary": summary, "fig10": sratio.curve(table), "speed": speed,
               "trials": trials, "budget": sratio.budget(trials, k_max, k_ext)}
     sets = evidence.per_set(table, speed)
     tables |= {"rates": evidence.rates(sets), "paired": evidence.paired(sets),

@@ -4,6 +4,12 @@ Three stages share one loop: the predefined primitives on the healthy robot, the
 primitives re-optimised with a failure (strategy a), and K task-based primitives learned
 together with a failure (strategy m). Every PSO iteration is one batch of rollouts: the
 four predefined swarms, or the K primitives of every task-based particle, together.
+
+RRT-MP runs each primitive from wherever the last one ended, and a primitive scored from rest
+alone can win its cost from the rest pose (unfolding, tipping forward) rather than from a
+gait that repeats. With primitives.start = chained (default rest, the paper's) each learner
+keeps its cost but measures it from the planner's starts too (_chained_scores): two batches
+an iteration and about 5 to 8 times the rollouts (_chained_job).
 """
 
 from __future__ import annotations
@@ -143,6 +149,8 @@ def predefined_job(learner: Learner, failure: Failure, seed: np.random.SeedSeque
     rngs = [np.random.default_rng(s) for s in seed.spawn(len(names))]
     swarms = [PSO(lo, hi, pso, rng, None if start is None else start[k]) for k, rng in enumerate(rngs)]
     n = pso["particles"]
+    if chained(learner):
+        return (yield from _chained_job(learner, failure, "predefined", names, swarms, list(names)))
     directions = np.repeat(names, n)
     infeasible = []
     for iteration in range(pso["iterations"]):
@@ -150,7 +158,7 @@ def predefined_job(learner: Learner, failure: Failure, seed: np.random.SeedSeque
         fitness = predefined_costs(learner, directions, outcome)
         for k, swarm in enumerate(swarms):
             swarm.tell(-fitness[k * n:(k + 1) * n])
-        infeasible.append(_infeasible_share(outcome))
+        infeasible.append(_infeasible_share(outcome.feasible))
         log.info("%s iteration %d/%d best D-d: %s", failure.name, iteration + 1, pso["iterations"],
                  " ".join(f"{name}={-s.best_cost:.3f}" for name, s in zip(names, swarms)))
     best = np.array([s.best for s in swarms])
@@ -166,9 +174,9 @@ def predefined_job(learner: Learner, failure: Failure, seed: np.random.SeedSeque
     }
 
 
-def _infeasible_share(outcome) -> float:
+def _infeasible_share(feasible) -> float:
     """Share of an iteration's rollouts that were infeasible (the convergence diagnosis)."""
-    return round(float(np.mean(~outcome.feasible)), 6)
+    return round(float(np.mean(~np.asarray(feasible, dtype=bool))), 6)
 
 
 def _hull_cost(learner: Learner, outcome, batch: int) -> np.ndarray:
@@ -188,7 +196,7 @@ def _single_swarm(learner: Learner, failure: Failure, seed: np.random.SeedSequen
         x = swarm.ask()
         outcome = yield lockstep.Request(x.reshape(-1, lo.size), failure)
         swarm.tell(-_hull_cost(learner, outcome, len(x)))
-        infeasible.append(_infeasible_share(outcome))
+        infeasible.append(_infeasible_share(outcome.feasible))
         log.info("%s iteration %d/%d best hull area: %.3f", failure.name, iteration + 1, pso["iterations"],
                  -swarm.best_cost)
     return swarm.best.reshape(K, lo.size), swarm.history, infeasible, swarm.evaluations * K
@@ -208,7 +216,7 @@ def _cooperative(learner: Learner, failure: Failure, seed: np.random.SeedSequenc
         outcome = yield lockstep.Request(swarm.ask(), failure)
         ends = outcome.pivot[:, -1, :2] / learner.size
         swarm.tell([end if ok else None for end, ok in zip(ends, outcome.feasible)])
-        infeasible.append(_infeasible_share(outcome))
+        infeasible.append(_infeasible_share(outcome.feasible))
         log.info("%s iteration %d/%d best hull area: %.3f", failure.name, iteration + 1, pso["iterations"],
                  -swarm.best_cost)
     return swarm.best, swarm.history, infeasible, swarm.evaluations
@@ -227,10 +235,20 @@ def taskbased_job(learner: Learner, failure: Failure, seed: np.random.SeedSequen
     the learner that `primitives.taskbased_learner` names."""
     K = learner.settings["primitives"]["taskbased"]
     method = learner.settings["primitives"]["taskbased_learner"]
+    names = [f"task{k + 1}" for k in range(K)]
+    if chained(learner):
+        lo, hi = learner.bounds()
+        pso = learner.settings["pso"]
+        if method == "single":
+            swarms = [PSO(np.tile(lo, K), np.tile(hi, K), pso, np.random.default_rng(seed))]
+        else:
+            swarms = [PSO(lo, hi, pso, np.random.default_rng(s)) for s in seed.spawn(K)]
+        result = yield from _chained_job(learner, failure, "taskbased", names, swarms, None)
+        return {**result, "learner": method, "hull_area": result["primitives"][0]["cost"],
+                "chained_hull": result["primitives"][0]["chained_cost"]}
     best, history, infeasible, simulations = yield from TASKBASED_LEARNERS[method](learner, failure, seed)
     outcome = yield lockstep.Request(best, failure)
     area = float(_hull_cost(learner, outcome, 1)[0])
-    names = [f"task{k + 1}" for k in range(K)]
     primitives = learner.describe(names, best, outcome, np.full(K, area))
     return {
         "kind": "taskbased",
@@ -241,6 +259,125 @@ def taskbased_job(learner: Learner, failure: Failure, seed: np.random.SeedSequen
         "history": [[-c for c in history]],
         "infeasible": infeasible,
         "simulations": simulations + K,
+    }
+
+
+def chained(learner: Learner) -> bool:
+    """Whether the learners score candidates from the planner's starts too (primitives.start)."""
+    return learner.settings["primitives"].get("start", "rest") == "chained"
+
+
+def _chained_scores(learner: Learner, failure: Failure, x: np.ndarray, candidates: list, directions) -> lockstep.Job:
+    """The chained cost of candidate sets of primitives, in two batches of rollouts.
+
+    `x` holds the distinct x^p rows; a candidate is (own, members): its own row and the rows
+    of the set it would plan with (itself included). Its starts are the rest pose and the end,
+    from rest, of each member feasible from there (its own end: x run twice; another's: the
+    two-step chain). From each start it is scored by its learner's cost measured from that
+    start: with `directions` (one per candidate) D - d of its own run towards a virtual goal
+    placed from the start's pivot in its direction relative to the start's heading; without,
+    the hull area of every member's end point from that start. The score is the mean over the
+    starts, -inf when any of its runs is infeasible (as the paper's cost treats one from rest).
+    Runs shared by candidates (the context's members) are simulated once. Returns the scores,
+    the rest batch's outcome and the simulations."""
+    first = yield lockstep.Request(x, failure)
+    runs: dict[tuple[int, int], int] = {}
+    plans = []
+    for own, members in candidates:
+        needed = [own] if directions is not None else list(members)
+        starts = [s for s in members if first.feasible[s]] if all(first.feasible[needed]) else []
+        plans.append((needed, starts))
+        for start in starts:
+            for row in needed:
+                runs.setdefault((row, start), len(runs))
+    pairs = list(runs)
+    second = None
+    if pairs:
+        second = yield lockstep.Request(x[[r for r, _ in pairs]], failure, first.end_state[[s for _, s in pairs]])
+    size, vg = learner.size, learner.settings["primitives"]["virtual_goal"]
+    rest = (learner.start_pivot(), learner.start_heading())
+    scores = np.full(len(candidates), cost.WORST)
+    for c, (needed, starts) in enumerate(plans):
+        if not starts:
+            continue
+        values = []
+        for start in [None, *starts]:
+            if start is None:
+                (pivot, heading), out, rows = rest, first, needed
+            else:
+                pivot, heading = first.pivot[start, -1] / size, float(first.heading[start])
+                out, rows = second, [runs[(r, start)] for r in needed]
+            ends, ok = out.pivot[rows, -1] / size, out.feasible[rows]
+            if directions is not None:
+                goal = cost.virtual_goal(pivot, heading, directions[c], vg)
+                values.append(float(cost.progress(pivot, ends, goal[None], ok)[0]))
+            else:
+                values.append(cost.hull_area(ends[:, :2]) if ok.all() else cost.WORST)
+        scores[c] = np.mean(values)
+    feasible = np.concatenate([first.feasible, second.feasible if second is not None else np.zeros(0, bool)])
+    return scores, first, len(x) + len(pairs), _infeasible_share(feasible)
+
+
+def _chained_job(learner: Learner, failure: Failure, kind: str, names, swarms, directions) -> lockstep.Job:
+    """Learning with primitives.start = chained (see _chained_scores), for every learner.
+
+    A candidate is scored in the set it would plan with: one swarm per primitive (predefined,
+    adapted, cooperative task-based) puts each particle in the context of the other swarms'
+    bests at the iteration's start, and rescores each best in that context every iteration
+    (a chained cost changes with the context and, unlike the rest hull, needs simulations to
+    rescore; the swarms are scored side by side rather than one after another); one swarm over
+    all K primitives (single task-based) scores each particle's own set. The paper's cost of the
+    result (D - d or the hull from rest) stays each primitive's `cost`, the chained one its
+    `chained_cost`.
+
+    Rollouts per PSO iteration, at most (P primitives or swarms, n particles): one swarm per
+    primitive (P + P n)(1 + P) for D - d, P n (2 P) + P + P^2 for the hull; single swarm
+    n (K + K^2); the paper's rest cost P n. Then P + P^2 for the result.
+    """
+    P = len(names)
+    n = len(swarms[0].x)
+    m4 = learner.bounds()[0].size
+    single = swarms[0].lo.size != m4  # one swarm over the whole set
+    infeasible, simulations = [], 0
+    for iteration in range(learner.settings["pso"]["iterations"]):
+        if single:
+            x = swarms[0].ask().reshape(-1, m4)
+            candidates = [(i * P, list(range(i * P, (i + 1) * P))) for i in range(n)]
+        else:
+            x = np.concatenate([s.ask() for s in swarms] + [np.array([s.best for s in swarms])])
+            context = list(range(P * n, P * n + P))
+            candidates = [(k * n + i, context[:k] + [k * n + i] + context[k + 1:]) for k in range(P) for i in range(n)]
+            candidates += [(row, context) for row in context]
+        dirs = None if directions is None else [directions[c[0] // n] if c[0] < P * n else directions[c[0] - P * n]
+                                                for c in candidates]
+        scores, _, sims, share = yield from _chained_scores(learner, failure, x, candidates, dirs)
+        simulations += sims
+        infeasible.append(share)
+        if single:
+            swarms[0].tell(-scores)
+        else:
+            for k, swarm in enumerate(swarms):
+                same = (swarm.pbest == swarm.best).all(axis=1)
+                swarm.rescore(np.where(same, -scores[P * n + k], swarm.pbest_cost), -scores[P * n + k])
+                swarm.tell(-scores[k * n:(k + 1) * n])
+        log.info("%s iteration %d/%d best chained cost: %s", failure.name, iteration + 1,
+                 learner.settings["pso"]["iterations"], " ".join(f"{-s.best_cost:.3f}" for s in swarms))
+    best = swarms[0].best.reshape(P, m4) if single else np.array([s.best for s in swarms])
+    candidates = [(k, list(range(P))) for k in range(P)]
+    chained_cost, outcome, sims, _ = yield from _chained_scores(learner, failure, best, candidates, directions)
+    paper = (predefined_costs(learner, names, outcome) if directions is not None
+             else np.full(P, _hull_cost(learner, outcome, 1)[0]))
+    primitives = learner.describe(names, best, outcome, paper)
+    for primitive, value in zip(primitives, chained_cost):
+        primitive["chained_cost"] = float(value)
+    return {
+        "kind": kind,
+        "failure": failure.name,
+        "start": "chained",
+        "primitives": primitives,
+        "history": [[-c for c in s.history] for s in swarms],
+        "infeasible": infeasible,
+        "simulations": simulations + sims,
     }
 
 

@@ -37,6 +37,14 @@ has left does not depend on the cache (a cached rollout's result is the simulate
 distance to the goal of the tree's pivots, and with goal_on_path of every physics step along
 the tree's edges (where the goal test looks); a run reached the goal iff it is below d_goal.
 
+An edge is infeasible when the robot turns over on it. With rrt.turned_over = pivot (the
+planner before the option, and learning's test) that is the pivot's up axis below horizontal
+at some step; with robot it is the robot as a whole: the mass-weighted mean over its bodies
+of the axis that pointed up at rest (Backend.upright). On a random module tree the pivot can
+be the end of a chain that a gait lifts and tips while the robot stays on its feet (docs/
+morphology.md); the mean over bodies rather than the heaviest body, because the modules weigh
+the same and no one body stands for the robot.
+
 An s-ratio is a function of the planning budget. The draws up to iteration k do not depend
 on K_max, so a run that misses the goal by K_max goes on up to k_extended and records the
 iteration at which it got there (`reached_at`): one run gives the s-ratio at every budget.
@@ -146,6 +154,7 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
     cache: dict[tuple[int, int], tuple] = {}
     expanded: set[tuple[int, int]] = set()  # (node, primitive) edges already in the tree
     skip = rrt.get("exhausted", "skip") == "skip"
+    turned_over = rrt.get("turned_over", "pivot")  # what "turned over" looks at: the pivot, or the robot
     # per node, the primitives tried to the end from it: an edge in the tree, or infeasible
     tried: list[set[int]] = [set()]
     exhausted: list[bool] = [not len(primitives)]
@@ -205,6 +214,7 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
         results: dict[int, tuple] = {}  # edge -> (end state, end pivot, feasible, arrival step, approach)
         if todo:
             outcome = yield lockstep.Request(np.array([edges[j][1] for j in todo]), failure, tree.states[near])
+            outcome = learner.sim.judged(outcome, learner.start, turned_over)
             simulations += len(todo)
             for row, j in enumerate(todo):
                 path = outcome.pivot[row, :, :2] / size

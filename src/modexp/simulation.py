@@ -104,28 +104,86 @@ class Backend:
         """The outcome from the full physics trajectory (batch, steps + 1, nstate), start included."""
         qpos = states[:, :, 1:1 + self.model.nq]  # the full physics state starts with time
         pos, quat = qpos[:, :, 0:3], qpos[:, :, 3:7]
-        reason = np.full(qpos.shape[0], FEASIBLE)
-        reason[touched] = TOUCHED_OBSTACLE
         up_z = 1.0 - 2.0 * (quat[:, :, 1] ** 2 + quat[:, :, 2] ** 2)
-        reason[(up_z < 0).any(axis=1)] = TURNED_OVER
-        reason[diverged] = DIVERGED
+        reason = reasons(touched, (up_z < 0).any(axis=1), diverged)
         return Outcome(end_state=states[:, -1].copy(), pivot=pos, heading=yaw(quat[:, -1]),
                        joints=qpos[:, :, self.joint_qpos], reason=reason, touched=np.asarray(touched, dtype=bool),
                        states=states)
 
     def upright(self, states: np.ndarray, rest: np.ndarray) -> np.ndarray:
-        """Per full physics state, the robot's mean uprightness: over its bodies, the height of
-        the axis that points up in `rest` (1 upright, -1 upside down). "Turned over" of a
-        rollout looks at the pivot alone; this is the robot as a whole."""
-        data = mujoco.MjData(self.model)
+        """The robot's uprightness in full physics states (any leading shape, e.g. (batch, steps
+        + 1)): over its bodies, weighted by mass, the height of each body's axis that points up
+        in `rest` (1 upright, -1 upside down). "Turned over" of a rollout looks at the pivot
+        alone; this is the robot as a whole (rrt.turned_over: robot; docs/physics.md)."""
+        states = np.asarray(states, dtype=float)
+        states = states[None] if states.ndim == 1 else states
+        up = body_rotations(self.model, rest[None])[0, :, 2, :]  # per body, the local axis pointing up at rest
+        height = np.einsum("...bi,bi->...b", body_rotations(self.model, states)[..., 2, :], up)
+        mass = self.model.body_mass[robot_bodies(self.model)]
+        return height @ (mass / mass.sum())
 
-        def rotations(state):
-            mujoco.mj_setState(self.model, data, state, STATE)
-            mujoco.mj_kinematics(self.model, data)
-            return data.xmat[1:].reshape(-1, 3, 3).copy()
+    def judged(self, outcome: Outcome, rest: np.ndarray, test: str = "pivot") -> Outcome:
+        """The outcome with "turned over" judged by `test`: pivot (as simulated: the pivot's up
+        axis below horizontal at some step) or robot (upright() below 0 at some step)."""
+        if test == "pivot":
+            return outcome
+        flipped = (self.upright(outcome.states, rest) < 0).any(axis=-1)
+        reason = reasons(outcome.touched, flipped, outcome.reason == DIVERGED)
+        return Outcome(**{**{f.name: getattr(outcome, f.name) for f in fields(outcome)}, "reason": reason})
 
-        up = rotations(rest)[:, 2, :]
-        return np.array([np.einsum("bi,bi->b", rotations(state)[:, 2, :], up).mean() for state in np.atleast_2d(states)])
+
+def reasons(touched, turned_over, diverged) -> np.ndarray:
+    """Why each rollout is infeasible, or FEASIBLE; diverged above turned over above touched."""
+    reason = np.full(len(touched), FEASIBLE)
+    reason[np.asarray(touched, dtype=bool)] = TOUCHED_OBSTACLE
+    reason[np.asarray(turned_over, dtype=bool)] = TURNED_OVER
+    reason[np.asarray(diverged, dtype=bool)] = DIVERGED
+    return reason
+
+
+def robot_bodies(model: mujoco.MjModel) -> np.ndarray:
+    """The robot's bodies: the pivot's (the body of the free joint) and every body below it, not
+    the world or the scene's obstacles."""
+    root = int(model.jnt_bodyid[np.flatnonzero(model.jnt_type == mujoco.mjtJoint.mjJNT_FREE)[0]])
+    bodies = [root]
+    for body in range(root + 1, model.nbody):
+        if model.body_parentid[body] in bodies:
+            bodies.append(body)
+    return np.array(bodies)
+
+
+def body_rotations(model: mujoco.MjModel, states: np.ndarray) -> np.ndarray:
+    """The robot's bodies' world rotation matrices (..., bodies, 3, 3) in full physics states,
+    by mj_kinematics' rule for a free joint and hinges (parent * body frame * each hinge's turn
+    about its axis), vectorised over the states: a rollout's every step costs no Python loop."""
+    qpos = states[..., 1:1 + model.nq]
+    quats: dict[int, np.ndarray] = {}
+    for body in robot_bodies(model):
+        joints = range(model.body_jntadr[body], model.body_jntadr[body] + model.body_jntnum[body])
+        if any(model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE for j in joints):
+            adr = model.jnt_qposadr[joints[0]] + 3
+            q = qpos[..., adr:adr + 4] / np.linalg.norm(qpos[..., adr:adr + 4], axis=-1, keepdims=True)
+        else:
+            q = _quat_mul(quats[int(model.body_parentid[body])], model.body_quat[body])
+            for j in joints:
+                angle = (qpos[..., model.jnt_qposadr[j]] - model.qpos0[model.jnt_qposadr[j]])[..., None] / 2
+                q = _quat_mul(q, np.concatenate([np.cos(angle), np.sin(angle) * model.jnt_axis[j]], axis=-1))
+        quats[int(body)] = q
+    return _quat_matrix(np.stack([quats[int(b)] for b in robot_bodies(model)], axis=-2))
+
+
+def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    aw, ax, ay, az = np.moveaxis(np.broadcast_to(a, np.broadcast_shapes(a.shape, b.shape)), -1, 0)
+    bw, bx, by, bz = np.moveaxis(np.broadcast_to(b, np.broadcast_shapes(a.shape, b.shape)), -1, 0)
+    return np.stack([aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
+                     aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw], axis=-1)
+
+
+def _quat_matrix(q: np.ndarray) -> np.ndarray:
+    w, x, y, z = np.moveaxis(q, -1, 0)
+    return np.stack([np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], axis=-1),
+                     np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], axis=-1),
+                     np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], axis=-1)], axis=-2)
 
 
 def yaw(quat: np.ndarray) -> np.ndarray:

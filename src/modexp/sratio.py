@@ -35,11 +35,14 @@ def curve(table: pd.DataFrame, thresholds=THRESHOLDS) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def summary(table: pd.DataFrame, speed: pd.DataFrame, trials: pd.DataFrame | None = None) -> pd.DataFrame:
+def summary(table: pd.DataFrame, speed: pd.DataFrame, trials: pd.DataFrame | None = None,
+            edges: pd.DataFrame | None = None) -> pd.DataFrame:
     """Per robot, level and strategy: sets, share with s-ratio = 100 % and >= 50 %, mean s-ratio,
     median primitive speed; and with the trials (the runs `table` was made of), the median
     closest approach to the goal of the runs that missed it (`closest_missed`, module sizes;
-    empty where none missed, and everywhere without the trials)."""
+    empty where none missed, and everywhere without the trials); with `edges` (edge_lengths),
+    the median edge length of the saved trees from the start and from later nodes
+    (`edge_start`, `edge_later`: whether the primitives keep moving the robot once under way)."""
     keys = ["robot", "level", "strategy"]
     grouped = table.groupby(keys, sort=True)
     out = grouped.agg(sets=("sratio", "size"), mean_sratio=("sratio", "mean")).reset_index()
@@ -55,10 +58,16 @@ def summary(table: pd.DataFrame, speed: pd.DataFrame, trials: pd.DataFrame | Non
         out = out.join(missed.groupby(keys)["closest"].median().rename("closest_missed"), on=keys)
     else:
         out["closest_missed"] = np.nan
+    for column, from_start in (("edge_start", True), ("edge_later", False)):
+        if edges is None:
+            out[column] = np.nan
+            continue
+        chosen = edges[edges["from_start"] == from_start]
+        out = out.join(chosen.groupby(keys)["length"].median().rename(column), on=keys)
     order = {s: k for k, s in enumerate(STRATEGIES)}
     out = out.sort_values(["robot", "level", "strategy"], key=lambda c: c.map(order) if c.name == "strategy" else c)
     return out[["robot", "level", "strategy", "sets", "share_100", "share_100_low", "share_100_high", "share_50",
-                "mean_sratio", "median_speed", "closest_missed"]]
+                "mean_sratio", "median_speed", "closest_missed", "edge_start", "edge_later"]]
 
 
 def wilson(successes, trials, confidence: float = 0.95):
@@ -78,6 +87,21 @@ def speeds(details: list[dict]) -> pd.DataFrame:
                          "level": failure.level(d["broken"]),
                          "primitive": p["name"], "speed": p["displacement"] if p["feasible"] else 0.0})
     return pd.DataFrame(rows, columns=["robot", "strategy", "broken", "level", "primitive", "speed"])
+
+
+def edge_lengths(details: list[dict]) -> pd.DataFrame:
+    """Every edge of each evaluation's saved tree (run 0's): its planar length (module sizes)
+    and whether it leaves the start or a later node, for summary()'s edge columns."""
+    rows = []
+    for d in details:
+        tree = d.get("tree") or {}
+        pivots = np.asarray(tree.get("pivot") or np.zeros((0, 2)), dtype=float)
+        for node, parent in enumerate(tree.get("parent") or []):
+            if parent >= 0:
+                rows.append({"robot": d["robot"], "strategy": d["strategy"], "broken": d["broken"],
+                             "level": failure.level(d["broken"]), "from_start": parent == 0,
+                             "length": float(np.linalg.norm(pivots[node] - pivots[parent]))})
+    return pd.DataFrame(rows, columns=["robot", "strategy", "broken", "level", "from_start", "length"])
 
 
 def budgets(k_max: int, k_extended: int) -> list[int]:

@@ -43,7 +43,7 @@ class Stage:
 
 
 LEARN = ("seed", "module", "cpg", "pso")
-PREDEFINED = {"physics": ("backend",), "primitives": ("predefined", "virtual_goal")}  # the task-based keys do not rerun r and a
+PREDEFINED = {"physics": ("backend",), "primitives": ("predefined", "virtual_goal", "start")}  # the task-based keys do not rerun r and a
 STAGES = {
     "model": Stage(("module", "servo"), {"scene": ("start",), "physics": MODEL_PHYSICS}, "cli:cmd_model"),
     # the robot in the scene, for the planner; learning never reaches the obstacles, so it
@@ -51,7 +51,7 @@ STAGES = {
     "scene": Stage(("module", "servo"), {"scene": ("start", "obstacles"), "physics": MODEL_PHYSICS}, "cli:cmd_model"),
     "predefined": Stage(LEARN, PREDEFINED, "cli:_learn", ("model",)),
     "adapted": Stage(LEARN, PREDEFINED, "cli:_learn", ("model", "predefined")),
-    "taskbased": Stage(LEARN, {"physics": ("backend",), "primitives": ("taskbased", "taskbased_learner")},
+    "taskbased": Stage(LEARN, {"physics": ("backend",), "primitives": ("taskbased", "taskbased_learner", "start")},
                        "cli:_learn", ("model",)),
     # rrt: every key but the Fig. 8 examples (adding an example must not rerun every evaluation)
     "evaluate": Stage(("seed", "module", "cpg", "scene"), {"primitives": ("virtual_goal",), "rrt": None,

@@ -1,0 +1,132 @@
+"""Issue 35: primitives learned from the planner's starts (primitives.start: chained) and the
+planner's turned-over test on the whole robot (rrt.turned_over: robot)."""
+
+import copy
+
+import mujoco
+import numpy as np
+import pytest
+
+from modexp import lockstep
+from modexp.failure import Failure
+from modexp.primitive import Learner, _chained_scores, learn_predefined, learn_taskbased, predefined_costs, seed_for
+from modexp.simulation import FEASIBLE, STATE, TURNED_OVER, Outcome, body_rotations, robot_bodies
+
+
+class Toy(Learner):
+    """A robot of pivot alone on a plane: x = (dx, flips) moves it dx forward along its heading
+    and, where `flips`, turns it over unless it starts from the rest pose."""
+
+    def simulate(self, x, failure, states=None, steps=None):
+        x = np.atleast_2d(x)
+        states = np.array(np.broadcast_to(self.start if states is None else states, (len(x), self.start.size)))
+        end = states.copy()
+        end[:, 1] += x[:, 0] * self.size
+        moved = np.abs(states[:, 1] - self.start[1]) > 1e-9
+        reason = np.where((x[:, 1] > 0) & moved, TURNED_OVER, FEASIBLE)
+        path = np.stack([states, end], axis=1)
+        return Outcome(end_state=end, pivot=path[:, :, 1:4], heading=np.zeros(len(x)), joints=np.zeros((len(x), 2, 0)),
+                       reason=reason, touched=np.zeros(len(x), bool), states=path)
+
+
+def toy() -> Toy:
+    start = np.zeros(8)
+    start[3:5] = 0.1, 1.0  # pivot at height 1 module size, upright (w = 1)
+    return Toy(None, {"module": {"size": 0.1}, "primitives": {"virtual_goal": 100.0}}, start)
+
+
+def test_a_primitive_that_turns_the_robot_over_when_run_twice_scores_worse_chained():
+    learner = toy()
+    x = np.array([[3.0, 1.0], [2.0, 0.0]])  # A: 3 forward, turns over from anywhere but rest; B: 2, always
+    rest = predefined_costs(learner, ["forward", "forward"], learner.simulate(x, Failure()))
+    assert rest == pytest.approx([3.0, 2.0], abs=0.1)  # from rest A wins (the paper's rule)
+
+    def chained(candidates):
+        return lockstep.run(learner, [_chained_scores(learner, Failure(), x, candidates, ["forward"] * len(candidates))])[0]
+
+    alone, _, simulations, _ = chained([(0, [0]), (1, [1])])  # each from rest and from its own end
+    assert alone[0] == -np.inf and alone[0] < rest[0]
+    assert alone[1] == pytest.approx(2.0, abs=0.1)  # B keeps its progress from its own end
+    assert simulations == 2 + 2
+    in_set, _, _, _ = chained([(0, [0, 1]), (1, [0, 1])])  # ... and from the other primitive's end
+    assert in_set[0] == -np.inf and in_set[1] == pytest.approx(2.0, abs=0.1)
+
+
+@pytest.mark.parametrize("kind, method", [("predefined", None), ("taskbased", "cooperative"), ("taskbased", "single")])
+def test_chained_learning_spends_the_stated_simulations(quadropod, kind, method):
+    """The rollouts per PSO iteration that the docstring and the config reference state."""
+    learner = copy.copy(quadropod)
+    learner.settings = copy.deepcopy(quadropod.settings)
+    learner.settings["primitives"]["start"] = "chained"
+    if method:
+        learner.settings["primitives"]["taskbased_learner"] = method
+    learn = learn_predefined if kind == "predefined" else learn_taskbased
+    result = learn(learner, Failure(), seed_for(1, "quadropod", "none", kind))
+    n, iterations = learner.settings["pso"]["particles"], learner.settings["pso"]["iterations"]
+    P = len(result["primitives"])
+    per_iteration = {None: (P + P * n) * (1 + P), "cooperative": P * n * 2 * P + P + P * P, "single": n * (P + P * P)}
+    assert result["simulations"] <= per_iteration[method] * iterations + P + P * P  # runs from an infeasible start are skipped
+    assert result["start"] == "chained" and all(np.isfinite(p["chained_cost"]) or p["chained_cost"] == -np.inf
+                                                 for p in result["primitives"])
+    assert len(result["infeasible"]) == iterations
+    assert result == learn(learner, Failure(), seed_for(1, "quadropod", "none", kind))  # seeded
+
+
+def tipped(model: mujoco.MjModel, angle: float) -> np.ndarray:
+    """The rest pose with the pivot's body turned by `angle` about its own hinge and the hinge
+    turned back by as much: the pivot tips, what hangs on its rotor keeps its rest pose."""
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    root = robot_bodies(model)[0]
+    hinge = next(j for j in range(model.njnt) if model.jnt_bodyid[j] == root + 1)
+    turn = np.zeros(4)
+    mujoco.mju_axisAngle2Quat(turn, data.xaxis[hinge], angle)
+    free = model.jnt_qposadr[model.body_jntadr[root]]
+    mujoco.mju_mulQuat(data.qpos[free + 3:free + 7], turn, data.qpos[free + 3:free + 7].copy())
+    data.qpos[model.jnt_qposadr[hinge]] -= angle
+    state = np.empty(mujoco.mj_stateSize(model, STATE))
+    mujoco.mj_getState(model, data, state, STATE)
+    return state
+
+
+def test_the_whole_robot_test_tells_a_tipped_pivot_from_a_robot_upside_down(quadropod):
+    sim, rest = quadropod.sim, quadropod.start
+    tip = tipped(sim.model, np.radians(150))
+    flip = rest.copy()
+    flip[4:8] = 0.0, 1.0, 0.0, 0.0  # the whole robot turned 180 degrees about x, joints as at rest
+    data = mujoco.MjData(sim.model)
+    mujoco.mj_setState(sim.model, data, tip, STATE)
+    mujoco.mj_kinematics(sim.model, data)  # the vectorised kinematics are MuJoCo's
+    assert body_rotations(sim.model, tip[None])[0] == pytest.approx(
+        data.xmat[robot_bodies(sim.model)].reshape(-1, 3, 3), abs=1e-9)
+    assert sim.upright(rest, rest)[0] == pytest.approx(1.0)
+    assert 0 < sim.upright(tip, rest)[0] < 1 and sim.upright(flip, rest)[0] == pytest.approx(-1.0)
+    trajectory = np.stack([np.stack([rest, tip]), np.stack([rest, flip])])
+    outcome = sim._outcome(trajectory, np.zeros(2, bool), np.zeros(2, bool))
+    assert outcome.reason.tolist() == [TURNED_OVER, TURNED_OVER]  # the pivot test: both turned over
+    assert sim.judged(outcome, rest, "pivot") is outcome
+    assert sim.judged(outcome, rest, "robot").reason.tolist() == [FEASIBLE, TURNED_OVER]
+
+
+def test_the_planner_judges_edges_by_the_chosen_test(quadropod, monkeypatch):
+    """rrt.turned_over reaches the planner's edges: its tree holds only states the chosen test
+    passes; with pivot the planner is as before the option."""
+    from modexp.rrt_mp import plan
+
+    settings = copy.deepcopy(quadropod.settings)
+    x = np.array([np.ravel(np.c_[np.full(quadropod.m, 0.8), np.zeros(quadropod.m), np.full(quadropod.m, 3.0),
+                                 np.linspace(0, 6, quadropod.m)])])
+    tests = []
+    judged = quadropod.sim.judged
+    monkeypatch.setattr(quadropod.sim, "judged", lambda outcome, rest, test: tests.append(test) or judged(outcome, rest, test))
+    runs = {}
+    for test in ("pivot", "robot"):
+        settings["rrt"]["turned_over"] = test
+        runs[test] = plan(quadropod, x, Failure(), np.random.default_rng(3), settings)
+        assert set(tests) == {test}
+        tests.clear()
+    settings["rrt"].pop("turned_over")
+    before = plan(quadropod, x, Failure(), np.random.default_rng(3), settings)
+    assert np.array(before.tree.pivots) == pytest.approx(np.array(runs["pivot"].tree.pivots))
+    states = np.array(runs["robot"].tree.states)
+    assert (quadropod.sim.upright(states, quadropod.start) >= 0).all()
