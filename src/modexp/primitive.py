@@ -279,7 +279,7 @@ def _chained_scores(learner: Learner, failure: Failure, x: np.ndarray, candidate
     the hull area of every member's end point from that start. The score is the mean over the
     starts, -inf when any of its runs is infeasible (as the paper's cost treats one from rest).
     Runs shared by candidates (the context's members) are simulated once. Returns the scores,
-    the rest batch's outcome and the simulations."""
+    the rest batch's outcome, the simulations and the share of them that was infeasible."""
     first = yield lockstep.Request(x, failure)
     runs: dict[tuple[int, int], int] = {}
     plans = []
