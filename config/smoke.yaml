@@ -28,4 +28,4 @@ fig13:                          # one scene case and the task, 2 runs on 2 robot
   robots: 2
   max_primitives: 3
   cases:
-    - {robot: quadropod, strategy: m, broken: "1"}
+    - {robot: quadropod, strategy: m, broken: 2-6}   # the Fig. 8 example: learned by the smoke study anyway
