@@ -245,18 +245,22 @@ BESIDE = {"model": ".png", "evaluate": ".json"}  # a second file each of these s
 
 
 def outputs_of(root, stage):
-    """A stage's outputs in a study, as (robot, failure set, strategy)."""
+    """A stage's outputs in a study, as (robot, failure set, strategy): the failure study's sets,
+    and where Figs 8 and 11 are drawn their example sets and rows."""
     config_, sets, chosen = STUDIES.configs[root], sets_of(root), strategies(root)
     if stage == "model":
         return [(robot, "none", None) for robot in study_robots(config_)]
     if stage in ("scene", "predefined"):
         return [(robot, "none", None) for robot in config_["robots"]]
+    drawn = all_strategies(root)
+    shown_sets = [(robot, broken) for robot in sets for broken in sets[robot]] + (examples(root) if drawn else [])
     if stage in ("adapted", "taskbased"):
+        rows = list(fig11_rows(root).items()) if drawn else []
         wanted = {"adapted": "a", "taskbased": "m"}[stage] in chosen
-        return [(robot, broken, None) for robot in sets for broken in sets[robot] if wanted]
+        return list(dict.fromkeys((robot, broken, None) for robot, broken in shown_sets + rows if wanted))
     if stage == "evaluate":
-        return [(robot, broken, s) for robot in sets for broken in sets[robot] for s in chosen]
-    return [(robot, broken, "r") for robot, broken in fig11_rows(root).items() if all_strategies(root)]
+        return list(dict.fromkeys((robot, broken, s) for robot, broken in shown_sets for s in chosen))
+    return [(robot, broken, "r") for robot, broken in fig11_rows(root).items() if drawn]
 
 
 def shown(root, stage, where=None):
@@ -271,6 +275,13 @@ def shown(root, stage, where=None):
         if stage in BESIDE:
             pairs.append(tuple(os.path.splitext(p)[0] + BESIDE[stage] for p in (mine, other)))
     return list(dict.fromkeys(pairs))
+
+
+def legacy_params(root, stage):
+    """What a stage's job of the layout before the store recorded as its params, for this config."""
+    config_ = STUDIES.configs[root]
+    params = [study.stage_settings(config_, stage), stage_code(stage)]
+    return params + ([study.software(config_, study.LEGACY_SOFTWARE)] if stage in study.SIMULATING else [])
 
 
 def views(root, stages=VIEWED):

@@ -47,21 +47,18 @@ rule view:
         "{root}stored/{stage}.csv",
     wildcard_constraints:
         stage="|".join(VIEWED),
+    log:
+        "{root}logs/view/{stage}.log",
     run:
         study.view(shown(wildcards.root, wildcards.stage), output[0])
-
-
-def legacy_params(root, stage):
-    """What a stage's job of the layout before the store recorded as its params, for this config."""
-    config_ = STUDIES.configs[root]
-    params = [study.stage_settings(config_, stage), stage_code(stage)]
-    return params + ([study.software(config_, study.LEGACY_SOFTWARE)] if stage in study.SIMULATING else [])
 
 
 rule migrate:
     """A study finished in the layout before the store (results under the first study that
     needed them), moved into the store once, recomputing nothing (docs/running.md); a later
     run links each study's folder to it."""
+    log:
+        "results/logs/migrate.log",
     run:
         moves = [(old, new, legacy_params(root, stage)) for root in STUDIES.configs for stage in VIEWED
                  for (_, new), (_, old) in zip(shown(root, stage), shown(root, stage, STUDIES.legacy_path))]

@@ -58,5 +58,7 @@ rule morphology_robot:
         name=f"{morphology.PREFIX}[0-9]+",
     params:
         text=lambda w: TO_WRITE[os.path.abspath(f"{morphology.FOLDER}/{w.name}.yaml")],
+    log:
+        f"{study.MORPHOLOGY}logs/robots/{{name}}.log",
     run:
         write_text(output[0], params.text)
