@@ -98,5 +98,5 @@ rule all:
         "results/study.json",
         rules.figures.input,
         rules.fig12.output.png,
-        rules.fig13.output.png,
+        rules.fig13.output.png if FIG13_CASES else [],
         rules.scenarios.input if SCENARIOS else [],

@@ -97,11 +97,13 @@ def cases(settings: dict) -> list[Case]:
     return out
 
 
-def check(config: dict) -> list[Case]:
+def check(config: dict, follow: bool = False) -> list[Case]:
     """The cases of a study's config, each robot one the study models and each failure set one
-    of its robot's; a ConfigError names the key."""
+    of its robot's; a ConfigError names the key. With `follow` (the cases are the defaults, not
+    the user's), they follow the failure study's robots as Figs 8 and 11 do: a study of the
+    Lizard alone (`robots: [lizard]`) runs the Lizard's cases and no other."""
     try:
-        found = cases(config)
+        found = [case for case in cases(config) if not follow or case.robot in config["robots"]]
     except ValueError as err:
         raise ConfigError(str(err)) from None
     modelled = study_robots(config)

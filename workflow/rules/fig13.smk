@@ -3,7 +3,7 @@
 from modexp import fig13 as FIG13
 
 try:
-    FIG13_CASES = FIG13.check(config)
+    FIG13_CASES = FIG13.check(config, follow=not {"cases", "task"} & set(GIVEN.get("fig13") or {}))
 except ConfigError as err:
     raise WorkflowError(f"config: {err}")
 FIG13_SETTINGS = ("seed", "module", "physics", "cpg", "primitives", "rrt", "scene", "reality", "fig13")
