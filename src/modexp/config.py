@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import copy
 import functools
+import math
+from dataclasses import dataclass
 from pathlib import Path
 
 import yaml
@@ -242,3 +244,69 @@ def load(root: Path, *overlays) -> dict:
     resolve_robot_dirs(config, root)
     check(config)
     return config
+
+
+# Fig. 13's cases (modexp.fig13), checked when the workflow is read: here, beside the other
+# checks, so that reading it imports no simulation (dm_control's import would configure logging).
+FIG13_MODES = ("open_loop", "replanning")
+FIG13_SCENE, FIG13_TASK = "scene", "task"
+
+
+@dataclass(frozen=True)
+class Fig13Case:
+    """A robot, strategy and failure set planned in the study's scene, or the paper's task."""
+
+    robot: str
+    strategy: str
+    broken: str
+    scene: str = FIG13_SCENE  # FIG13_SCENE: the study's scene, behind its wall; FIG13_TASK: the paper's open floor
+
+    @property
+    def name(self) -> str:
+        return f"task/{self.robot}" if self.scene == FIG13_TASK else f"{self.robot}/{self.strategy}/{self.broken}"
+
+
+def fig13_cases(settings: dict) -> list[Fig13Case]:
+    """The config's cases, the paper's task last; refuses a mode, a gap size or a strategy that
+    the experiment does not know, naming it."""
+    fig = settings["fig13"]
+    for mode in fig["modes"]:
+        if mode not in FIG13_MODES:
+            raise ValueError(f"fig13.modes: {mode!r} is not a mode ({', '.join(FIG13_MODES)})")
+    for gap in fig["gaps"]:
+        if not (isinstance(gap, (int, float)) and math.isfinite(gap) and gap > 0):
+            raise ValueError(f"fig13.gaps: {gap!r} is not a size of the gap (a positive number scaling the reality spreads)")
+    out = []
+    for k, case in enumerate(fig["cases"]):
+        if case["strategy"] not in tuple(KIND):
+            raise ValueError(f"fig13.cases[{k}].strategy: {case['strategy']!r} is not one of {', '.join(tuple(KIND))}")
+        out.append(Fig13Case(case["robot"], case["strategy"], case["broken"]))
+    if fig.get("task"):
+        out.append(Fig13Case(fig["task"]["robot"], "r", failure.HEALTHY, FIG13_TASK))
+    names = [c.name for c in out]
+    if len(set(names)) != len(names):
+        raise ValueError(f"fig13.cases: {sorted({n for n in names if names.count(n) > 1})} named twice")
+    return out
+
+
+def check_fig13(config: dict, follow: bool = False) -> list[Fig13Case]:
+    """The cases of a study's config, each robot one the study models and each failure set one
+    of its robot's; a ConfigError names the key. With `follow` (the cases are the defaults, not
+    the user's), they follow the failure study's robots as Figs 8 and 11 do: a study of the
+    Lizard alone (`robots: [lizard]`) runs the Lizard's cases and no other."""
+    try:
+        found = [case for case in fig13_cases(config) if not follow or case.robot in config["robots"]]
+    except ValueError as err:
+        raise ConfigError(str(err)) from None
+    modelled = study_robots(config)
+    for k, case in enumerate(found):
+        where = "fig13.task" if case.scene == FIG13_TASK else f"fig13.cases[{k}]"
+        if case.robot not in modelled:
+            raise ConfigError(f"{where}.robot: {case.robot!r} is not a robot of the study (robots, gallery: "
+                              f"{', '.join(modelled)})")
+        try:
+            m = len(load_robot(robot_path(config, case.robot)).modules)
+            failure.parse(case.broken, m)
+        except (RobotError, ValueError) as err:
+            raise ConfigError(f"{where}: {err}") from None
+    return found

@@ -44,80 +44,18 @@ import pandas as pd
 
 from . import failure as failures
 from . import lockstep
-from .config import ConfigError, robot_path, study_robots
+from .config import FIG13_MODES as MODES, FIG13_SCENE as SCENE, FIG13_TASK as TASK  # noqa: F401 (the module's names)
+from .config import Fig13Case as Case, check_fig13 as check, fig13_cases as cases  # noqa: F401
 from .evaluation import STRATEGIES, run_seed
 from .failure import Failure
 from .primitive import Learner, parameters, seed_for
 from .realitygap import servo_commands, world
-from .robot import RobotError, load_robot
 from .rrt_mp import grow, plan, replay_states
 from .simulation import DIVERGED, yaw
 from .sratio import wilson
 
 log = logging.getLogger("modexp")
-MODES = ("open_loop", "replanning")
-SCENE, TASK = "scene", "task"
 PATH_STRIDE = 10  # physics steps between the recorded path's points (0.1 s at dt 0.01)
-
-
-@dataclass(frozen=True)
-class Case:
-    """A robot, strategy and failure set planned in the study's scene, or the paper's task."""
-
-    robot: str
-    strategy: str
-    broken: str
-    scene: str = SCENE  # SCENE: the study's scene, behind its wall; TASK: the paper's open floor
-
-    @property
-    def name(self) -> str:
-        return f"task/{self.robot}" if self.scene == TASK else f"{self.robot}/{self.strategy}/{self.broken}"
-
-
-def cases(settings: dict) -> list[Case]:
-    """The config's cases, the paper's task last; refuses a mode, a gap size or a strategy that
-    the experiment does not know, naming it."""
-    fig = settings["fig13"]
-    for mode in fig["modes"]:
-        if mode not in MODES:
-            raise ValueError(f"fig13.modes: {mode!r} is not a mode ({', '.join(MODES)})")
-    for gap in fig["gaps"]:
-        if not (isinstance(gap, (int, float)) and math.isfinite(gap) and gap > 0):
-            raise ValueError(f"fig13.gaps: {gap!r} is not a size of the gap (a positive number scaling the reality spreads)")
-    out = []
-    for k, case in enumerate(fig["cases"]):
-        if case["strategy"] not in STRATEGIES:
-            raise ValueError(f"fig13.cases[{k}].strategy: {case['strategy']!r} is not one of {', '.join(STRATEGIES)}")
-        out.append(Case(case["robot"], case["strategy"], case["broken"]))
-    if fig.get("task"):
-        out.append(Case(fig["task"]["robot"], "r", failures.HEALTHY, TASK))
-    names = [c.name for c in out]
-    if len(set(names)) != len(names):
-        raise ValueError(f"fig13.cases: {sorted({n for n in names if names.count(n) > 1})} named twice")
-    return out
-
-
-def check(config: dict, follow: bool = False) -> list[Case]:
-    """The cases of a study's config, each robot one the study models and each failure set one
-    of its robot's; a ConfigError names the key. With `follow` (the cases are the defaults, not
-    the user's), they follow the failure study's robots as Figs 8 and 11 do: a study of the
-    Lizard alone (`robots: [lizard]`) runs the Lizard's cases and no other."""
-    try:
-        found = [case for case in cases(config) if not follow or case.robot in config["robots"]]
-    except ValueError as err:
-        raise ConfigError(str(err)) from None
-    modelled = study_robots(config)
-    for k, case in enumerate(found):
-        where = "fig13.task" if case.scene == TASK else f"fig13.cases[{k}]"
-        if case.robot not in modelled:
-            raise ConfigError(f"{where}.robot: {case.robot!r} is not a robot of the study (robots, gallery: "
-                              f"{', '.join(modelled)})")
-        try:
-            m = len(load_robot(robot_path(config, case.robot)).modules)
-            failures.parse(case.broken, m)
-        except (RobotError, ValueError) as err:
-            raise ConfigError(f"{where}: {err}") from None
-    return found
 
 
 def planning_settings(settings: dict, case: Case) -> dict:

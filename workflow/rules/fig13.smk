@@ -1,9 +1,9 @@
 # Stage 6: Fig. 13 (Sec. V), RRT-MP plans executed on the physical robots of Fig. 12 (modexp.fig13),
 # open loop and with replanning, against the size of the reality gap (config fig13).
-from modexp import fig13 as FIG13
+from modexp.config import FIG13_TASK, check_fig13  # not modexp.fig13: reading the workflow simulates nothing
 
 try:
-    FIG13_CASES = FIG13.check(config, follow=not {"cases", "task"} & set(GIVEN.get("fig13") or {}))
+    FIG13_CASES = check_fig13(config, follow=not {"cases", "task"} & set(GIVEN.get("fig13") or {}))
 except ConfigError as err:
     raise WorkflowError(f"config: {err}")
 FIG13_SETTINGS = ("seed", "module", "physics", "cpg", "primitives", "rrt", "scene", "reality", "fig13")
@@ -12,7 +12,7 @@ FIG13_SETTINGS = ("seed", "module", "physics", "cpg", "primitives", "rrt", "scen
 # Per case (fig13.cases, the task last) the model it plans in, the scene's (the open floor's for
 # the task), and its strategy's primitives: where the plain study finds them, this stage's one lookup.
 FIG13_INPUTS = {
-    "models": [STUDIES.path(study.PLAIN, "model" if case.scene == FIG13.TASK else "scene", case.robot)
+    "models": [STUDIES.path(study.PLAIN, "model" if case.scene == FIG13_TASK else "scene", case.robot)
                for case in FIG13_CASES],
     "primitives": [STUDIES.path(study.PLAIN, "primitives", case.robot, case.broken, case.strategy)
                    for case in FIG13_CASES],
