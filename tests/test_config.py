@@ -67,7 +67,7 @@ def test_one_robot_overlay_runs_from_the_command_line(tmp_path):
                           "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path)],
                          capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 0, run.stderr[-2000:]
-    assert "results/primitives/lizard/taskbased/none.json" in run.stdout  # a plan was made
+    assert "/primitives/lizard/taskbased/none.json" in run.stdout  # a plan was made (in the store: results/store/{key}/...)
     assert "quadropod/" not in run.stdout.replace("models/quadropod", "")  # modelled for Fig. 7, never learned
 
 
@@ -160,8 +160,8 @@ def test_own_robots_add_to_the_built_in_ones_and_the_gallery_follows(tmp_path):
                           "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path)],
                          capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 0, run.stderr[-2000:]
-    assert "results/primitives/snake6/taskbased/0-2-4.json" in run.stdout
-    assert "results/models/snake6.png" in run.stdout and "results/models/lizard.png" not in run.stdout
+    assert "/primitives/snake6/taskbased/0-2-4.json" in run.stdout
+    assert "/models/snake6.png" in run.stdout and "/models/lizard.png" not in run.stdout
     assert str(ROOT / "config/robots/quadropod.yaml") in run.stdout  # Fig. 12's robot, built in
 
 
