@@ -133,7 +133,8 @@ GPU = {"gpu": 1} if config["physics"]["backend"] == "warp" else {}
 # resources; a local run ignores the runtime and has no retries. The executor is not known yet
 # when the workflow is read, so the command line tells.
 CLUSTER = bool(os.environ.get("SNAKEMAKE_PROFILE")) or any(
-    arg in ("-e", "--executor", "--profile") or arg.startswith(("--executor=", "--profile=")) for arg in sys.argv)
+    arg in ("-e", "--executor", "--profile", "--workflow-profile")
+    or arg.startswith(("--executor=", "--profile=", "--workflow-profile=")) for arg in sys.argv)
 
 
 def heavy(stage):
