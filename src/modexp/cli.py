@@ -316,7 +316,8 @@ def cmd_render(args) -> None:
     from .io import read_json
 
     plan = read_json(args.plan, "trials")
-    model = args.model or Path(args.plan).resolve().parents[3] / "scenes" / f"{plan['robot']}.xml"
+    # the study's folder, not the store a trials link points into: the scene has a key of its own
+    model = args.model or Path(args.plan).absolute().parents[3] / "scenes" / f"{plan['robot']}.xml"
     if not Path(model).is_file():
         raise OSError(f"{model}: no such model file (give --model)")
     shown = render.plan_video(plan, args.run, model, _render_settings(args), args.out, args.gif, args.html)

@@ -325,6 +325,24 @@ def migrate(moves, recorded=recorded_params) -> list[str]:
     return [f"{old} -> {target}" for target, old in todo.items()]
 
 
+def fig13_cases(config: dict) -> list:
+    """Fig. 13's cases of a study: those of its robots, as Figs 8 and 11 follow them (a study of
+    the Lizard alone runs the Lizard's cases); a case that names no robot file, or a failure set
+    its robot lacks, is refused by name (config.check_fig13)."""
+    from .config import check_fig13, fig13_cases as named
+    from .robot import RobotError
+
+    def known(robot):
+        try:
+            return robot_path(config, robot) is not None
+        except RobotError:
+            return False
+
+    robots = [case.robot for case in named(config) if known(case.robot)]
+    checked = check_fig13({**config, "gallery": list(config["gallery"]) + robots})
+    return [case for case in checked if case.robot in config["robots"]]
+
+
 EXECUTION = ("threads",)  # how a study runs, not what it computes
 
 

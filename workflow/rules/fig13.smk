@@ -1,9 +1,9 @@
 # Stage 6: Fig. 13 (Sec. V), RRT-MP plans executed on the physical robots of Fig. 12 (modexp.fig13),
 # open loop and with replanning, against the size of the reality gap (config fig13).
-from modexp.config import FIG13_TASK, check_fig13  # not modexp.fig13: reading the workflow simulates nothing
+from modexp.config import FIG13_TASK  # not modexp.fig13: reading the workflow simulates nothing
 
 try:
-    FIG13_CASES = check_fig13(config, follow=not {"cases", "task"} & set(GIVEN.get("fig13") or {}))
+    FIG13_CASES = study.fig13_cases(config)
 except ConfigError as err:
     raise WorkflowError(f"config: {err}")
 FIG13_SETTINGS = ("seed", "module", "physics", "cpg", "primitives", "rrt", "scene", "reality", "fig13")
