@@ -171,7 +171,7 @@ def test_workflow_target_writes_both_modes_and_the_same_bytes_again(tmp_path):
     text = (tables / "fig13.csv").read_text()
     assert "open_loop" in text and "replanning" in text
     first = {name: (tables / name).read_bytes() for name in ("fig13.csv", "fig13_runs.csv", "fig13_paths.json")}
-    done = snakemake(tmp_path, "fig13", "--forcerun", "fig13_runs", "--set-threads", "fig13_runs=1")
+    done = snakemake(tmp_path, "fig13", "-p", "--forcerun", "fig13_runs", "--set-threads", "fig13_runs=1")
     assert done.returncode == 0, done.stderr[-3000:]
-    assert "--threads 1" in done.stderr
+    assert "--threads 1" in done.stdout + done.stderr
     assert {name: (tables / name).read_bytes() for name in first} == first

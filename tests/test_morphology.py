@@ -172,8 +172,9 @@ def test_the_same_config_in_another_folder_gives_the_same_bytes_and_seed_8_other
     assert digest(tmp_path / "again") == digest(morphology_study)
     overlay.write_text(SMALL.replace("seed: 7", "seed: 8"))
     assert snakemake(tmp_path / "other", "morphology", "-n", overlays=[overlay]).returncode == 0
-    other = robot_files(tmp_path / "other")
-    assert len(other) == 3 and all(other[name] != text for name, text in robot_files(morphology_study).items())
+    assert not robot_files(tmp_path / "other")  # a dry run writes no file
+    other = morphology.generate(settings(count=3, modules=[4, 6], seed=8))
+    assert len(other) == 3 and all(other[name[:-5]].encode() != text for name, text in robot_files(morphology_study).items())
 
 
 def test_one_more_robot_runs_only_its_own_stages_and_fewer_run_nothing(morphology_study, tmp_path):
@@ -183,7 +184,7 @@ def test_one_more_robot_runs_only_its_own_stages_and_fewer_run_nothing(morpholog
     overlay.write_text(SMALL.replace("count: 3", "count: 4"))
     jobs = planned(snakemake(morphology_study, "morphology", "-n", overlays=[overlay]))
     assert jobs["model"] == 1 and jobs["predefined"] == 1 and jobs["morphology_summary"] == 1
-    assert "rand04.yaml" in robot_files(morphology_study)  # written as Snakemake reads the workflow
+    assert "rand04.yaml" not in robot_files(morphology_study)  # a dry run writes no file: rule morphology_robot will
     overlay.write_text(SMALL)
     run = snakemake(morphology_study, "morphology", "-n", overlays=[overlay])
     assert "Nothing to be done" in run.stdout + run.stderr
