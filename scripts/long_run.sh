@@ -14,7 +14,7 @@ n=$(( $(find logs -name "run*.log" | wc -l) + 1 ))
 py="$src/.venv/bin/python"
 # a lock left by a run that died on this host is released; a live run's lock stops this one
 "$py" "$src/scripts/unlock_if_idle.py" 2>>logs/resumes.txt
-"$snake" -s "$src/Snakefile" -n --quiet rules "$@" > "logs/plan$n.txt" 2>&1 || true
+"$snake" -s "$src/Snakefile" "$@" -n --quiet rules > "logs/plan$n.txt" 2>&1 || true
 echo "$(date -u +%FT%TZ) run$n commit $(git -C "$src" rev-parse --short HEAD) planned: $(grep -E '^total' "logs/plan$n.txt" | awk '{print $2}') jobs" >> logs/resumes.txt
 exec nice -n 10 "$py" "$src/scripts/unlock_if_idle.py" --run \
     "$snake" -s "$src/Snakefile" --cores 2 --rerun-incomplete "$@" > "logs/run$n.log" 2>&1

@@ -135,3 +135,18 @@ def test_the_spread_between_seeds_is_the_range_of_each_comparison_over_the_scena
     row = out.loc[("success", "1", "a - m")]
     assert (row.s1, row.s2, row.spread) == pytest.approx((-10 / 3, 20 / 3, 10)) and not row.consistent
     assert out.loc[("success", "1", "a - r"), "consistent"]  # +50, +30, +40 -> +50, +40, +60
+
+
+def test_scenarios_on_random_shapes_are_paired_by_shape():
+    from modexp import morphology
+
+    shapes = [(f"rand{k:02d}", s, "none", n) for k, n in enumerate([0, 1, 2, 0, 3, 1], start=1) for s in "rm"]
+    rest = table(shapes + [("dog", "r", "none", 4)])
+    chained = rest.assign(successes=np.where(rest.robot.str.startswith("rand"), rest.successes + 5, rest.successes))
+    chained = chained.assign(success=100.0 * chained.successes / chained.runs)
+    out = evidence.across({"rest": morphology.pooled(rest), "chained": morphology.pooled(chained[chained.strategy == "r"])})
+    row = out.set_index(["robot", "measure", "pair"]).loc[("random", "success", "chained:r - rest:r")]
+    # every one of the 6 shapes gains 5 of 10 runs; the Dog is not a random shape
+    assert (row.sets, row.difference, row.wins, row.losses) == (6, 50, 6, 0)
+    assert row.test == "sign test over sets" and row.p == pytest.approx(2 * 0.5 ** 6)
+    assert "dog" in set(out.robot) and len(morphology.pooled(table(ROWS))) == len(ROWS)  # no shapes: unchanged

@@ -217,7 +217,7 @@ def cmd_record(args) -> None:
 
 
 def cmd_compare(args) -> None:
-    from . import evidence, figures
+    from . import evidence, figures, morphology
     from .io import atomic_path, read_table
     from .study import compare
 
@@ -226,8 +226,9 @@ def cmd_compare(args) -> None:
                          f" {len(args.sratio)} s-ratio and {len(args.speed)} speed tables")
     table = compare({name: read_table(path, ["robot", "level", "strategy", "share_100"])
                      for name, path in zip(args.names, args.summaries)})
-    sets = {name: evidence.per_set(read_table(sratio, ["robot", "level", "broken", "strategy", "runs", "successes"]),
-                                   read_table(speed, ["robot", "level", "broken", "strategy", "speed"]))
+    # random shapes pooled (morphology.pooled): chained against rest is paired by shape
+    sets = {name: morphology.pooled(evidence.per_set(read_table(sratio, ["robot", "level", "broken", "strategy", "runs", "successes"]),
+                                   read_table(speed, ["robot", "level", "broken", "strategy", "speed"])))
             for name, sratio, speed in zip(args.names, args.sratio, args.speed)}
     for frame, out in ((table, args.out), (evidence.across(sets), args.paired), (evidence.spread(sets), args.spread)):
         with atomic_path(out) as tmp:

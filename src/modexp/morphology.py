@@ -168,6 +168,17 @@ RANDOM = "random"  # the label of the generated robots pooled in paired.csv
 SHARE = ["share_wins", "share_low", "share_high", "beats", "beaten"]  # of the pooled row
 
 
+def pooled(sets: "pd.DataFrame") -> "pd.DataFrame":
+    """Per-set rows (evidence.per_set) with the healthy generated robots added once more as one
+    robot, `random`, each robot a 'set' of it: a comparison over them is paired by shape."""
+    import pandas as pd
+
+    shapes = sets[(sets.broken == "none") & sets.robot.map(is_generated)]
+    if shapes.empty:
+        return sets
+    return pd.concat([shapes.assign(robot=RANDOM, broken=shapes.robot), sets], ignore_index=True)
+
+
 def paired(table, details: list[dict], generated: list[str]) -> "pd.DataFrame":
     """m against r robot by robot (evidence.paired with each robot as one 'set'): the generated
     robots pooled (mean of m - r with a bootstrap interval over robots, the robots m wins,
@@ -181,9 +192,7 @@ def paired(table, details: list[dict], generated: list[str]) -> "pd.DataFrame":
 
     healthy = table[table.broken == "none"]
     sets = per_set(healthy, speeds([d for d in details if d["broken"] == "none"]))
-    sets = sets.assign(broken=sets.robot)  # a robot is a 'set' of the comparison
-    pooled = sets[sets.robot.isin(generated)].assign(robot=RANDOM)
-    out = paired_sets(pd.concat([pooled, sets], ignore_index=True), pairs=[("m", "r")])
+    out = paired_sets(pooled(sets), pairs=[("m", "r")])
     out[SHARE] = np.nan
     row = (out.robot == RANDOM) & (out.measure == "success")
     if row.any():

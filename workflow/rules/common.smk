@@ -251,8 +251,10 @@ def outputs_of(root, stage):
     config_, sets, chosen = STUDIES.configs[root], sets_of(root), strategies(root)
     if stage == "model":
         return [(robot, "none", None) for robot in study_robots(config_)]
-    if stage in ("scene", "predefined"):
+    if stage == "scene":
         return [(robot, "none", None) for robot in config_["robots"]]
+    if stage == "predefined":  # what r plans with and a adapts: a study of m alone learns none
+        return [(robot, "none", None) for robot in config_["robots"] if {"r", "a"} & set(chosen)]
     drawn = all_strategies(root)
     shown_sets = [(robot, broken) for robot in sets for broken in sets[robot]] + (examples(root) if drawn else [])
     if stage in ("adapted", "taskbased"):
