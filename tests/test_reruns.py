@@ -67,11 +67,16 @@ def test_a_study_copied_to_another_folder_reruns_nothing(smoke_study, tmp_path):
     assert run.returncode == 0 and "Nothing to be done" in run.stdout + run.stderr, (run.stdout + run.stderr)[-2000:]
 
 
-def test_the_shard_size_is_an_execution_choice(smoke_study):
-    """Sets per cluster job are job groups (profiles/slurm); any size plans nothing on a finished study."""
+def test_the_shard_size_is_an_execution_choice(smoke_study, tmp_path):
+    """Sets per cluster job are job groups (profiles/slurm, a cluster run: locally there are
+    none); any size plans nothing on a finished study, and a study to run is grouped."""
+    slurm = ("--workflow-profile", str(ROOT / "profiles/slurm"))
     for size in ("1", "10"):
-        run = snakemake(smoke_study, "-n", "--group-components", f"adapted={size}", f"evaluate={size}")
+        run = snakemake(smoke_study, "-n", *slurm, "--group-components", f"adapted={size}", f"evaluate={size}")
         assert run.returncode == 0 and "Nothing to be done" in run.stdout + run.stderr
+    grouped, local = (snakemake(tmp_path, "-n", *extra) for extra in (slurm, ()))
+    assert grouped.returncode == 0 and "Group job evaluate" in grouped.stdout + grouped.stderr
+    assert local.returncode == 0 and "Group job" not in local.stdout + local.stderr
     run = snakemake(smoke_study, "-n", "--config", "shard=1")
     assert run.returncode != 0 and "shard: failure sets per cluster job are Snakemake job groups" in run.stdout + run.stderr
 

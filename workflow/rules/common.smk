@@ -87,7 +87,13 @@ ROBOT_INPUT = robot_inputs(lambda wildcards: [wildcards.robot])
 
 
 def stage_settings(stage):
-    return lambda wildcards: study.stage_settings(of(wildcards), stage)
+    return lambda wildcards: settings_of(root_of(wildcards), stage)
+
+
+@functools.cache
+def settings_of(root, stage):
+    """A study's settings of a stage (one JSON string: a rule's params), made once, not per job."""
+    return study.stage_settings(STUDIES.configs[root], stage)
 
 
 def stage_code(stage):
@@ -135,6 +141,13 @@ GPU = {"gpu": 1} if config["physics"]["backend"] == "warp" else {}
 CLUSTER = bool(os.environ.get("SNAKEMAKE_PROFILE")) or any(
     arg in ("-e", "--executor", "--profile", "--workflow-profile")
     or arg.startswith(("--executor=", "--profile=", "--workflow-profile=")) for arg in sys.argv)
+
+
+def grouped(stage):
+    """A heavy stage's job group on a cluster, where profiles/slurm bundles sets into one SLURM
+    job (group-components); none locally, where every job is one set anyway and Snakemake's
+    group jobs only cost the dry run (a group job around each of 3,000 jobs)."""
+    return stage if CLUSTER else None
 
 
 def heavy(stage):

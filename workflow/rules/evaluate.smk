@@ -18,7 +18,7 @@ rule evaluate:
     resources:
         **heavy("evaluate"),
     group:
-        "evaluate"
+        grouped("evaluate")
     log:
         "results/store/{key}/logs/evaluate/{robot}/{strategy}/{broken}.log",
     benchmark:

@@ -37,7 +37,7 @@ rule adapted:
     resources:
         **heavy("adapted"),
     group:
-        "adapted"
+        grouped("adapted")
     log:
         "results/store/{key}/logs/adapted/{robot}/{broken}.log",
     benchmark:
@@ -60,7 +60,7 @@ rule taskbased:
     resources:
         **heavy("taskbased"),
     group:
-        "taskbased"
+        grouped("taskbased")
     log:
         "results/store/{key}/logs/taskbased/{robot}/{broken}.log",
     benchmark:
