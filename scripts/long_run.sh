@@ -5,6 +5,7 @@
 # logs/plan{n}.txt and runs Snakemake niced, its log in logs/run{n}.log.
 #   scripts/long_run.sh SRC WORKDIR [snakemake args...]
 #   e.g. nohup scripts/long_run.sh /work/full-src /work/full >/dev/null 2>&1 &
+#   NICE=19 (default 10): the niceness, e.g. for a study that runs beside another
 set -euo pipefail
 src=$(realpath "$1"); work=$2; shift 2
 mkdir -p "$work/logs"; cd "$work"
@@ -16,5 +17,5 @@ py="$src/.venv/bin/python"
 "$py" "$src/scripts/unlock_if_idle.py" 2>>logs/resumes.txt
 "$snake" -s "$src/Snakefile" "$@" -n --quiet rules > "logs/plan$n.txt" 2>&1 || true
 echo "$(date -u +%FT%TZ) run$n commit $(git -C "$src" rev-parse --short HEAD) planned: $(grep -E '^total' "logs/plan$n.txt" | awk '{print $2}') jobs" >> logs/resumes.txt
-exec nice -n 10 "$py" "$src/scripts/unlock_if_idle.py" --run \
+exec nice -n "${NICE:-10}" "$py" "$src/scripts/unlock_if_idle.py" --run \
     "$snake" -s "$src/Snakefile" --cores 2 --rerun-incomplete "$@" > "logs/run$n.log" 2>&1
