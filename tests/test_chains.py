@@ -1,0 +1,130 @@
+"""The chains evidence's verdicts (modexp.chains) on hand-made comparison tables."""
+
+import pandas as pd
+import pytest
+
+from modexp import chains, findings
+
+SHAPES = [f"rand{k:02d}" for k in range(1, 31)]
+FAILING = ["rand02", "rand04", "rand05", "rand06", "rand07", "rand10"]
+
+
+def summary(gain: dict, robots=SHAPES + ["dog"]) -> pd.DataFrame:
+    """compare's summary.csv: every robot healthy; rest's s-ratio 0 on the failing shapes, 40 on
+    the others; a chained scenario adds gain[strategy](robot) points."""
+    rows = []
+    for scenario in ("rest", "rest_robot", "chained_r", "chained_m", "chained_r_robot", "chained_m_robot"):
+        for strategy in ("r", "m"):
+            if scenario.startswith("chained") and f"_{strategy}" not in scenario:
+                continue
+            for robot in robots:
+                base = 0.0 if robot in FAILING else 40.0
+                value = base + (gain[strategy](robot) if scenario.startswith("chained") else 0.0)
+                rows.append({"scenario": scenario, "robot": robot, "level": 0, "strategy": strategy, "sets": 1,
+                             "share_100": 0.0, "mean_sratio": value, "median_speed": 1.0,
+                             "edge_start": 4.0, "edge_later": 1.0 if scenario == "rest" else 2.0})
+    return pd.DataFrame(rows)
+
+
+def morphology_summary() -> pd.DataFrame:
+    return pd.DataFrame([{"robot": r, "strategy": s, "sratio": 0.0 if r in FAILING else 40.0}
+                         for r in SHAPES[:24] + ["dog"] for s in "rm"])
+
+
+def test_a_scenario_name_says_what_it_changes():
+    assert chains.variant("rest") == {"start": "rest", "test": "pivot", "seed": 2015}
+    assert chains.variant("chained_r_robot") == {"start": "chained", "test": "robot", "seed": 2015}
+    assert chains.variant("chained_m_s2016") == {"start": "chained", "test": "pivot", "seed": 2016}
+    assert chains.variant("rest_robot_s2017") == {"start": "rest", "test": "robot", "seed": 2017}
+
+
+def test_the_failing_shapes_are_those_where_both_strategies_reach_zero():
+    table = morphology_summary()
+    table.loc[(table.robot == "rand02") & (table.strategy == "m"), "sratio"] = 5.0
+    assert chains.failing(table) == [r for r in FAILING if r != "rand02"]  # the Dog is not a random shape
+
+
+def test_chained_beats_rest_only_when_the_shapes_agree():
+    rows = chains.shape_rows(summary({"r": lambda robot: 60.0, "m": lambda robot: 0.0}), FAILING)
+    beats = [row for row in rows if row["claim"].startswith("Chained beats rest")]
+    r_pivot = next(row for row in beats if row["ours"].startswith("chained_r:r - rest:r"))
+    assert r_pivot["verdict"] == findings.YES and "+60.0" in r_pivot["ours"] and "30/0/0 shapes" in r_pivot["ours"]
+    m_pivot = next(row for row in beats if row["ours"].startswith("chained_m:m - rest:m"))
+    assert m_pivot["verdict"] == findings.NOT_SHOWN  # no shape differs
+    held = [row for row in rows if "held-out" in row["claim"]]
+    assert held and "6/0/0 shapes" in held[0]["ours"]  # rand25-30
+    target = [row for row in rows if row["claim"].startswith("At least")]
+    assert [row["verdict"] for row in target] == [findings.YES, findings.NO]  # r lifts all 6 to 60, m none
+
+
+def test_a_gain_on_few_shapes_is_not_shown():
+    rows = chains.shape_rows(summary({"r": lambda robot: 60.0 if robot in ("rand01", "rand03") else 0.0,
+                                      "m": lambda robot: 0.0}), FAILING)
+    row = next(row for row in rows if row["ours"].startswith("chained_r:r - rest:r"))
+    assert row["verdict"] == findings.NOT_SHOWN  # 2 shapes of 30: the sign test gives p = 0.5
+
+
+def test_the_edge_table_gives_what_the_primitives_keep_once_under_way():
+    table = chains.edges(summary({"r": lambda r: 0.0, "m": lambda r: 0.0}), {"random": SHAPES})
+    rest = table[(table.scenario == "rest") & (table.strategy == "r")].iloc[0]
+    assert (rest.n, rest.edge_start, rest.edge_later, rest.kept) == (30, 4.0, 1.0, 0.25)
+
+
+def seeds_summary(gains: dict, rest_means: dict) -> pd.DataFrame:
+    rows = []
+    for seed, suffix in ((2015, ""), (2016, "_s2016"), (2017, "_s2017")):
+        for scenario, strategy in (("rest", "r"), ("chained_r", "r")):
+            for robot in FAILING:
+                value = rest_means[seed] + (gains[seed] if scenario.startswith("chained") else 0.0)
+                rows.append({"scenario": scenario + suffix, "robot": robot, "level": 0, "strategy": strategy,
+                             "sets": 1, "mean_sratio": value})
+    return pd.DataFrame(rows)
+
+
+def test_the_gain_must_exceed_the_spread_between_seeds():
+    high = chains.seed_rows(seeds_summary({2015: 50, 2016: 40, 2017: 45}, {2015: 0, 2016: 10, 2017: 5}))
+    assert [row["verdict"] for row in high] == [findings.YES]  # smallest gain 40 > spread 10
+    low = chains.seed_rows(seeds_summary({2015: 5, 2016: 30, 2017: 8}, {2015: 0, 2016: 0, 2017: 0}))
+    assert low[0]["verdict"] == findings.NOT_SHOWN  # gains 5-30 against chained's spread of 25
+    none = chains.seed_rows(seeds_summary({2015: 5, 2016: 10, 2017: 8}, {2015: 0, 2016: 20, 2017: 0}))
+    assert none[0]["verdict"] == findings.NO  # gains 5-10 against a spread of 20
+
+
+def test_no_loss_on_the_paper_robots_is_judged_against_the_seeds_spread():
+    paired = pd.DataFrame([
+        {"robot": "lizard", "levels": "1", "measure": "success", "pair": "chained_ra:a - rest:a", "sets": 14,
+         "difference": -2.0, "low": -5.0, "high": 0.5, "wins": 2, "losses": 5, "ties": 7, "p": 0.45,
+         "test": "sign test over sets"},
+        {"robot": "lizard", "levels": "1", "measure": "success", "pair": "chained_m:m - rest:m", "sets": 14,
+         "difference": -20.0, "low": -30.0, "high": -10.0, "wins": 0, "losses": 12, "ties": 2, "p": 0.0005,
+         "test": "sign test over sets"},
+        {"robot": "lizard", "levels": "1", "measure": "success", "pair": "rest_robot:r - rest:r", "sets": 14,
+         "difference": 0.0, "low": 0.0, "high": 0.0, "wins": 0, "losses": 0, "ties": 14, "p": 1.0,
+         "test": "sign test over sets"},
+        {"robot": "lizard", "levels": "1", "measure": "success", "pair": "chained_ra:a - rest:r", "sets": 14,
+         "difference": 5.0, "low": 1.0, "high": 9.0, "wins": 5, "losses": 0, "ties": 9, "p": 0.06,
+         "test": "sign test over sets"}])
+    spread = pd.DataFrame([{"robot": "lizard", "levels": "1", "measure": "success", "compared": s, "spread": v}
+                           for s, v in (("a", 9.3), ("m", 0.7), ("r", 15.7))])
+    rows = {row["ours"].split(":")[0] + ":" + row["ours"].split(":")[1]: row for row in chains.paper_rows(paired, spread)}
+    assert len(rows) == 3  # a strategy against another is not a chained-against-rest row
+    assert rows["chained_ra:a - rest"]["verdict"] == findings.YES  # [-5, 0.5] lies above -9.3
+    assert rows["chained_m:m - rest"]["verdict"] == findings.NO  # [-30, -10] lies below -0.7
+    assert rows["rest_robot:r - rest"]["verdict"] == findings.NOT_SHOWN
+
+
+def test_a_folder_without_the_tables_is_one_clear_error(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exit_:
+        chains.main([str(tmp_path / "docs" / "scenarios" / "chains")])
+    assert "modexp.chains" in str(exit_.value) and "summary.csv" in str(exit_.value)
+
+
+def test_it_prints_both_tables(tmp_path, capsys):
+    folder = tmp_path / "docs" / "scenarios" / "chains"
+    folder.mkdir(parents=True)
+    summary({"r": lambda r: 60.0, "m": lambda r: 10.0}).to_csv(folder / "summary.csv", index=False)
+    (tmp_path / "docs" / "morphology").mkdir()
+    morphology_summary().to_csv(tmp_path / "docs" / "morphology" / "summary.csv", index=False)
+    assert chains.main([str(folder)]) == 0
+    out = capsys.readouterr().out
+    assert "| rest | r | random | 30 | 4.00 | 1.00 | 25% |" in out and "Chained beats rest" in out
