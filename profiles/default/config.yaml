@@ -4,3 +4,5 @@ printshellcmds: false
 rerun-incomplete: true
 keep-going: true                # independent jobs go on after one fails; the failures are named at the end
 show-failed-logs: true
+force-use-threads: true         # the light `run:` rules (view, morphology_robot) run in a thread of this process; else
+                                #   Snakemake spawns a Snakemake for each, which parses the workflow again (4 robot files: 18 s of CPU, 3.4 s)

@@ -22,6 +22,7 @@ cores: 2                        # the most CPUs a SLURM job asks for: the config
 group-components: ["adapted=10", "taskbased=10", "evaluate=10"]
 latency-wait: 60                # shared file systems can be slow to show outputs
 rerun-incomplete: true
+force-use-threads: true         # the local `run:` rules (view, morphology_robot) in a thread, not a Snakemake spawned for each
 retries: 1                      # a preempted or failed job is tried once more
 keep-going: true                # independent jobs go on after one fails; the failures are named at the end
 show-failed-logs: true
