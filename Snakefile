@@ -18,12 +18,12 @@ configfile: os.path.join(workflow.basedir, "config/config.yaml")
 
 
 # A report describes the study that ran: its config as recorded beside its results
-# (results/study.json), not the config given at report time; the scenarios and the morphology
-# study given are kept (each is a study of its own, recorded in its own folder).
+# (results/study.json), not the config given at report time; the scenarios, the morphology
+# study and the comparison given are kept (each is a study of its own, recorded in its own folder).
 REPORTING = any(arg == "--report" or arg.startswith("--report=") for arg in sys.argv)
 if REPORTING and os.path.exists("results/study.json"):
     with open("results/study.json") as recorded:
-        given = {key: config[key] for key in ("scenarios", "morphology") if key in config}
+        given = {key: config[key] for key in ("scenarios", "morphology", "comparison") if key in config}
         config.clear()
         config.update(json.load(recorded)["config"], **given)
 

@@ -2,12 +2,13 @@
 planner's turned-over test on the whole robot (rrt.turned_over: robot)."""
 
 import copy
+import json
 
 import mujoco
 import numpy as np
 import pytest
 
-from modexp import lockstep
+from modexp import lockstep, study
 from modexp.failure import Failure
 from modexp.primitive import Learner, _chained_scores, learn_predefined, learn_taskbased, predefined_costs, seed_for
 from modexp.simulation import FEASIBLE, STATE, TURNED_OVER, Outcome, body_rotations, robot_bodies
@@ -53,13 +54,15 @@ def test_a_primitive_that_turns_the_robot_over_when_run_twice_scores_worse_chain
 
 
 @pytest.mark.parametrize("kind, method", [("predefined", None), ("taskbased", "cooperative"), ("taskbased", "single")])
-def test_chained_learning_spends_the_stated_simulations(quadropod, kind, method):
-    """The rollouts per PSO iteration that the docstring and the config reference state."""
-    learner = copy.copy(quadropod)
-    learner.settings = copy.deepcopy(quadropod.settings)
-    learner.settings["primitives"]["start"] = "chained"
+def test_chained_learning_spends_the_stated_simulations(quadropod, smoke_config, kind, method):
+    """The rollouts per PSO iteration that the docstring and the config reference state, with
+    the settings a stage's job gets (the stage's own sections, as the CLI reads them)."""
+    config = copy.deepcopy(smoke_config)
+    config["primitives"]["start"] = "chained"
     if method:
-        learner.settings["primitives"]["taskbased_learner"] = method
+        config["primitives"]["taskbased_learner"] = method
+    learner = copy.copy(quadropod)
+    learner.settings = json.loads(study.stage_settings(config, kind))
     learn = learn_predefined if kind == "predefined" else learn_taskbased
     result = learn(learner, Failure(), seed_for(1, "quadropod", "none", kind))
     n, iterations = learner.settings["pso"]["particles"], learner.settings["pso"]["iterations"]

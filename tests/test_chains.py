@@ -128,3 +128,14 @@ def test_it_prints_both_tables(tmp_path, capsys):
     assert chains.main([str(folder)]) == 0
     out = capsys.readouterr().out
     assert "| rest | r | random | 30 | 4.00 | 1.00 | 25% |" in out and "Chained beats rest" in out
+
+
+def test_one_healthy_set_can_show_a_loss_but_never_its_absence():
+    def row(difference, p):
+        return {"robot": "lizard", "levels": "0", "measure": "success", "pair": "chained_ra:a - rest:a", "sets": 1,
+                "difference": difference, "low": float("nan"), "high": float("nan"), "wins": 0, "losses": 0,
+                "ties": 1, "p": p, "test": "Fisher's exact test over runs"}
+    spread = pd.DataFrame([{"robot": "lizard", "levels": "0", "measure": "success", "compared": "a", "spread": 35.0}])
+    same, lost = (chains.paper_rows(pd.DataFrame([row(d, p)]), spread)[0] for d, p in ((0.0, 1.0), (-60.0, 0.0001)))
+    assert same["verdict"] == findings.NOT_SHOWN and "never its absence" in same["why"]
+    assert lost["verdict"] == findings.NO

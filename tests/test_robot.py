@@ -71,3 +71,13 @@ def test_lattice_cells_follow_faces():
     assert list(map(round, frames[2][0])) == [2, 0, 0]  # two modules out of the front face
     assert list(map(round, frames[4][0])) == [0, 2, 0]  # left leg points to +y
     assert list(map(round, frames[8][0])) == [-2, 0, 0]  # back leg points to -x
+
+
+def test_a_file_a_rule_writes_is_read_as_the_rule_writes_it_not_as_a_stale_file_left_there(tmp_path, monkeypatch):
+    from modexp import robot as robot_module
+
+    path = tmp_path / "rand01.yaml"
+    monkeypatch.setitem(robot_module.TO_WRITE, str(path.absolute()), "the text the rule writes\n")
+    assert robot_module.robot_bytes(path) == b"the text the rule writes\n"  # not there yet
+    path.write_text("left by another morphology seed\n")
+    assert robot_module.robot_bytes(path) == b"the text the rule writes\n"  # the key names what the rule writes

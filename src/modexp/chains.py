@@ -26,7 +26,7 @@ from pathlib import Path
 import pandas as pd
 
 from . import evidence, morphology
-from .findings import BARS, NO, NOT_SHOWN, YES, Evidence, _compared, _difference, judge
+from .findings import ALPHA, BARS, NO, NOT_SHOWN, YES, Evidence, _compared, _difference, claim_lines, judge
 
 STUDY_SEED = 2015
 GOOD = 50.0  # the issue's target: at least MANY of the failing shapes reach this s-ratio
@@ -170,17 +170,23 @@ def paper_rows(paired: pd.DataFrame, spread: pd.DataFrame) -> list[dict]:
         x, y = pair.split(" - ")
         if x.split(":")[1] != y.split(":")[1]:
             continue  # only a strategy against itself
-        strategy, test = x.split(":")[1], variant(x.split(":")[0])
+        strategy, (mine, theirs) = x.split(":")[1], (variant(x.split(":")[0]), variant(y.split(":")[0]))
         for d in success[success.pair == pair].itertuples():
-            if test["start"] == "chained":
+            if mine["start"] == "chained" and mine["test"] == theirs["test"]:
                 margin = float(noise.get((str(d.levels), strategy), 0.0))
-                verdict, why = judge(Evidence(d.difference, d.low, d.high), -margin)
-                if pd.isna(d.low):  # one set: its runs decide (Fisher), as in findings
-                    verdict, why = judge(_compared(d), -margin)
                 claim = "Nothing lost on the paper's robots beyond the seeds' spread (chained, same budget)."
-            else:
+                if pd.isna(d.low):  # one set: Fisher's test over its runs can show a loss, never its absence
+                    lost = d.p < ALPHA and d.difference < -margin
+                    verdict = NO if lost else NOT_SHOWN
+                    why = (f"one set: Fisher's p = {d.p:.3g}" + (f", a loss beyond {margin:.3g}" if lost else
+                           "; its runs can show a loss, never its absence"))
+                else:
+                    verdict, why = judge(Evidence(d.difference, d.low, d.high), -margin)
+            elif mine["test"] == "robot" and theirs["test"] == "pivot" and mine["start"] == theirs["start"]:
                 verdict, why = judge(_compared(d), BARS["beats"].value)
-                claim = "The whole-robot test changes the paper's robots' success (rest learning)."
+                claim = "The whole-robot test raises the paper's robots' success (rest learning)."
+            else:
+                continue
             rows.append({"claim": claim, "robots": f"{d.robot} level {d.levels}",
                          "ours": f"{pair}: {_difference(d, 1)}", "verdict": verdict, "why": why})
     return rows
@@ -204,10 +210,7 @@ def markdown(folder: Path, morphology_summary: Path, seeds_spread: Path) -> str:
         rows += paper_rows(pd.read_csv(folder / "paper" / "paired.csv", dtype={"levels": str}),
                            pd.read_csv(seeds_spread, dtype={"levels": str}))
     lines += ["", "| target | robots | ours (95 % interval) | verdict | why |", "| --- | --- | --- | --- | --- |"]
-    claim = None
-    for row in rows:
-        shown, claim = ("" if row["claim"] == claim else row["claim"]), row["claim"]
-        lines.append(f"| {shown} | {row['robots']} | {row['ours']} | {row['verdict']} | {row['why']} |")
+    lines += claim_lines(rows, ["robots", "ours", "verdict", "why"])
     return "\n".join(lines) + "\n"
 
 
@@ -221,7 +224,7 @@ def main(argv=None) -> int:
     try:
         text = markdown(args.folder, args.morphology or docs / "morphology" / "summary.csv",
                         args.seeds_spread or docs / "scenarios" / "seeds" / "spread.csv")
-    except (OSError, ValueError, KeyError, IndexError) as err:
+    except (OSError, ValueError, KeyError, IndexError, AttributeError) as err:  # AttributeError: a column missing
         sys.exit(f"modexp.chains: {args.folder}: {err}")
     sys.stdout.write(text)
     return 0

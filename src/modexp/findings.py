@@ -359,11 +359,17 @@ def markdown(study: Study) -> str:
         lines.append(f"| {word} | {'above' if bar.above else 'below'} {value} | {bar.on} | {bar.reason} |")
     lines += ["", "| the paper | robot | levels | ours (95 % interval) | verdict | why |",
               "| --- | --- | --- | --- | --- | --- |"]
-    claim = None
-    for row in findings(study):
-        shown, claim = ("" if row["claim"] == claim else row["claim"]), row["claim"]
-        lines.append(f"| {shown} | {row['robot']} | {row['levels']} | {row['ours']} | {row['verdict']} | {row['why']} |")
+    lines += claim_lines(findings(study), ["robot", "levels", "ours", "verdict", "why"])
     return "\n".join(lines) + "\n"
+
+
+def claim_lines(rows: list[dict], columns: list[str]) -> list[str]:
+    """Markdown rows, a claim named on its first row only."""
+    lines, claim = [], None
+    for row in rows:
+        shown, claim = ("" if row["claim"] == claim else row["claim"]), row["claim"]
+        lines.append("| " + " | ".join([shown, *(str(row[c]) for c in columns)]) + " |")
+    return lines
 
 
 def main(argv=None) -> int:

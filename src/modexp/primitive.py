@@ -294,7 +294,8 @@ def _chained_scores(learner: Learner, failure: Failure, x: np.ndarray, candidate
     second = None
     if pairs:
         second = yield lockstep.Request(x[[r for r, _ in pairs]], failure, first.end_state[[s for _, s in pairs]])
-    size, vg = learner.size, learner.settings["primitives"]["virtual_goal"]
+    size = learner.size
+    vg = learner.settings["primitives"]["virtual_goal"] if directions is not None else None  # D - d's; the hull has none
     rest = (learner.start_pivot(), learner.start_heading())
     scores = np.full(len(candidates), cost.WORST)
     for c, (needed, starts) in enumerate(plans):
@@ -325,7 +326,10 @@ def _chained_job(learner: Learner, failure: Failure, kind: str, names, swarms, d
     adapted, cooperative task-based) puts each particle in the context of the other swarms'
     bests at the iteration's start, and rescores each best in that context every iteration
     (a chained cost changes with the context and, unlike the rest hull, needs simulations to
-    rescore; the swarms are scored side by side rather than one after another); one swarm over
+    rescore; the swarms are scored side by side rather than one after another). Only the bests
+    are rescored: another particle's personal best keeps the cost of the context it was found
+    in until the particle beats it, as in a PSO on a changing objective that re-evaluates its
+    best alone; rescoring every personal best would double the rollouts. One swarm over
     all K primitives (single task-based) scores each particle's own set. The paper's cost of the
     result (D - d or the hull from rest) stays each primitive's `cost`, the chained one its
     `chained_cost`.

@@ -20,6 +20,7 @@ import yaml
 from .config import SCHEMA
 
 REFERENCE = "docs/configuration.md"  # relative to the workflow's root
+PATTERNS = {"^[a-z0-9_]+$": "a-z, 0-9, _", "^[A-Za-z0-9_-]+$": "letters, digits, _, -"}  # in words
 BOUNDS = {"minimum": ">=", "exclusiveMinimum": ">", "maximum": "<=", "exclusiveMaximum": "<"}
 HEADER = """# Configuration reference
 
@@ -79,9 +80,10 @@ def type_of(node: dict, schema: dict) -> str:
         elif kind == "object" and "properties" in node:
             words.append("mapping")
         elif kind == "object" and isinstance(node.get("additionalProperties"), dict):
-            words.append(f"map of robot name to {type_of(node['additionalProperties'], schema)}")
+            keys = node.get("propertyNames", {}).get("title", "robot")
+            words.append(f"map of {keys} name to {type_of(node['additionalProperties'], schema)}")
         elif kind == "string" and "pattern" in node:
-            words.append("name (a-z, 0-9, _)")
+            words.append(f"name ({PATTERNS.get(node['pattern'], node['pattern'])})")
         else:
             words.append(kind)
     bounds = [f"{sign} {node[word]}" for word, sign in BOUNDS.items() if word in node]

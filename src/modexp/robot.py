@@ -193,13 +193,13 @@ TO_WRITE: dict[str, str] = {}
 
 
 def to_write(path: str | Path) -> str | None:
-    """The text a rule will write at `path`, where the file is not there yet."""
-    path = Path(path)
-    return None if path.is_file() else TO_WRITE.get(str(path.absolute()))
+    """The text a rule writes at `path`, whether or not the file is there: a file left by other
+    settings (another morphology seed) is stale, and its bytes must not name the stage's key."""
+    return TO_WRITE.get(str(Path(path).absolute()))
 
 
 def robot_bytes(path: str | Path) -> bytes:
-    """A robot file's bytes, or those a rule will write there."""
+    """A robot file's bytes, or those a rule writes there."""
     text = to_write(path)
     return Path(path).read_bytes() if text is None else text.encode()
 

@@ -363,15 +363,23 @@ def _has(config: dict, robot: str) -> bool:
     return robot in study_robots(config)
 
 
+# Rollouts of a chained PSO iteration against the paper's (4 primitives, 20 particles: 420 and
+# 660 against 80; docs/scenarios.md), for a cluster job's time limit.
+CHAINED = {"predefined": 420 / 80, "adapted": 420 / 80, "taskbased": 660 / 80}
+
+
 def runtime(stage: str, config: dict, modules: int, threads: int, attempt: int) -> int:
     """Minutes a cluster job of one failure set asks for: the measured per-set time of the
     paper study (docs/timings.md: 27-28 s to learn, 10-19 s to evaluate a Lizard set on 2
     threads) scaled by the budget, the robot's size and the threads, five times over, plus
-    the job's start; each retry asks for as much again."""
+    the job's start; each retry asks for as much again. Chained learning (primitives.start)
+    runs up to CHAINED times the rollouts of an iteration."""
     tau = config["cpg"]["tau"] / 2.0
     size = modules / 14 * 2 / max(threads, 1)
     if stage in ("predefined", "adapted", "taskbased"):
         seconds = 30 * config["pso"]["particles"] * config["pso"]["iterations"] / 2000 * tau * size
+        if config["primitives"].get("start") == "chained":
+            seconds *= CHAINED[stage]
     elif stage == "evaluate":
         k = config["rrt"]["k_extended"] or 2 * config["rrt"]["k_max"]
         seconds = 20 * config["rrt"]["runs"] / 20 * k / 300 * tau * size

@@ -77,9 +77,12 @@ def robot_files(robots):
 
 
 def robot_inputs(robots):
-    """An input function: those of the robot files that a rule writes (the generated robots)."""
+    """An input function: those of the robot files that a rule writes (the generated robots).
+    Ancient: a file rewritten with the same bytes reruns nothing; new bytes change the digest
+    in the params (robot_files), which does."""
     paths = robot_paths(robots)
-    return lambda wildcards: [os.path.relpath(path) for path in paths(wildcards) if str(path.absolute()) in TO_WRITE]
+    return lambda wildcards: [ancient(os.path.relpath(path)) for path in paths(wildcards)
+                              if str(path.absolute()) in TO_WRITE]
 
 
 ROBOT_FILE = robot_files(lambda wildcards: [wildcards.robot])

@@ -42,12 +42,13 @@ properties:
     type: object
     default: {}
     description: "named variants of the study, each a config overlay (docs/scenarios.md): target `scenarios` runs each under results/scenarios/{name}/, sharing every stage output whose key is equal (results/store/)"
+    propertyNames: {title: scenario}
+    additionalProperties: {}
   comparison:
     type: ["string", "null"]
     pattern: "^[A-Za-z0-9_-]+$"
     default: null
     description: "the folder of the scenarios' comparison, results/comparisons/{comparison}/ (summary, paired, spread, the figure), so that comparisons of several scenario files live side by side; null: the name of the last --configfile that names scenarios (`scenarios` when none does)"
-    additionalProperties: {}
   morphology:
     description: "random module trees (target morphology, docs/morphology.md): each is run healthy with strategies r and m beside the robots of `beside`, under results/morphology/"
     type: object
