@@ -289,13 +289,11 @@ def fig13_cases(settings: dict) -> list[Fig13Case]:
     return out
 
 
-def check_fig13(config: dict, follow: bool = False) -> list[Fig13Case]:
+def check_fig13(config: dict) -> list[Fig13Case]:
     """The cases of a study's config, each robot one the study models and each failure set one
-    of its robot's; a ConfigError names the key. With `follow` (the cases are the defaults, not
-    the user's), they follow the failure study's robots as Figs 8 and 11 do: a study of the
-    Lizard alone (`robots: [lizard]`) runs the Lizard's cases and no other."""
+    of its robot's; a ConfigError names the key (study.fig13_cases picks those of the study's robots)."""
     try:
-        found = [case for case in fig13_cases(config) if not follow or case.robot in config["robots"]]
+        found = fig13_cases(config)
     except ValueError as err:
         raise ConfigError(str(err)) from None
     modelled = study_robots(config)

@@ -326,7 +326,7 @@ properties:
           additionalProperties: false
           required: [robot, strategy, broken]
           properties:
-            robot: {$ref: "#/definitions/name", description: "a robot the study models (robots, gallery)"}
+            robot: {$ref: "#/definitions/name", description: "a robot of the study (robots): a case of a robot the study does not run is skipped, as Figs 8 and 11 follow the study; a robot with no file is refused"}
             strategy: {enum: [r, a, m], description: "which primitives it plans with"}
             broken: {type: string, description: "failure set name: none, 3, 2-6"}
         default:
