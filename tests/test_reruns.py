@@ -87,7 +87,8 @@ def test_rule_names_reach_every_job_of_a_stage(smoke_study, threads):
     run = snakemake(smoke_study, "-n", "-R", "adapted", "--set-threads", f"adapted={threads}")
     jobs = planned(run)
     assert jobs["adapted"] == 6  # every set's job, the figures' example sets included
-    block = re.split(r"output: results/store/[0-9a-f]+/primitives/lizard/adapted/none.json", run.stdout)[1].split("\n\n")[0]
+    after = re.split(r"output: results/store/[0-9a-f]+/primitives/lizard/adapted/none.json", run.stdout)[1]
+    block = re.split(r"\n\s*\[|\n\n", after)[0]  # up to the next job (its timestamp) or the job stats
     assert ("threads:" not in block) if threads == 1 else (f"threads: {threads}" in block), block
 
 
