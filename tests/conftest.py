@@ -61,3 +61,30 @@ def smoke_study(tmp_path_factory):
     run = snakemake(workdir)
     assert run.returncode == 0, run.stderr[-3000:]
     return workdir
+
+
+# Scenarios on the finished smoke study, run once for the store's tests (tests/test_store.py) and
+# the reruns' (tests/test_reruns.py): narrow is the study's own config (every key the plain study's),
+# wide a wider wall (the study's learning, its own scenes and evaluation), p3wide 3 PSO iterations
+# and the wider wall (its own learning and evaluation, wide's scenes). A key whose first holder is
+# a scenario is shared with a later one (wide's scenes, with p3wide).
+P3 = "pso: {iterations: 3}"
+WIDE = "scene: {obstacles: [{x: 10.0, y: 0.0, length: 1.0, width: 4.0, height: 2.0}]}"
+SCENARIOS = {"narrow": "{}", "wide": f"{{{WIDE}}}", "p3wide": f"{{{P3}, {WIDE}}}"}
+
+
+def scenario_file(path, scenarios: dict):
+    path.write_text("scenarios:\n" + "".join(f"  {name}: {overlay}\n" for name, overlay in scenarios.items()))
+    return path
+
+
+@pytest.fixture(scope="session")
+def scenario_study(smoke_study, tmp_path_factory):
+    """A copy of the smoke study with SCENARIOS run beside it (scenario file `three`)."""
+    import shutil
+
+    workdir = tmp_path_factory.mktemp("scenarios") / "study"
+    shutil.copytree(smoke_study, workdir, symlinks=True)
+    run = snakemake(workdir, "scenarios", overlays=[scenario_file(workdir.parent / "three.yaml", SCENARIOS)])
+    assert run.returncode == 0, run.stderr[-3000:]
+    return workdir

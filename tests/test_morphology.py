@@ -15,7 +15,10 @@ from modexp.config import ConfigError
 from modexp.model import compile_model, model_xml
 from modexp.robot import load_robot
 
-SMALL = "morphology: {count: 3, modules: [4, 6], seed: 7}\n"  # the acceptance overlay
+# The acceptance overlay, healthy: the study's default levels, which the smoke config's
+# [0, 1] would override; its summary and comparison read the healthy sets alone (the level-1
+# sets were 15 of its 60 jobs, half its task-based learning and evaluation, and no test read them).
+SMALL = "morphology: {count: 3, modules: [4, 6], seed: 7}\nfailures: {levels: [0]}\n"
 
 
 def settings(**changes) -> dict:

@@ -10,11 +10,10 @@ import sys
 import pandas as pd
 import pytest
 
-from conftest import ROOT, snakemake
+from conftest import ROOT, SCENARIOS, WIDE, scenario_file, snakemake  # and the scenario_study fixture
 from test_workflow import planned
 
 LEARNING = {"model", "predefined", "adapted", "taskbased", "realitygap"}
-WIDE = "scene:\n  obstacles:\n    - {x: 10.0, y: 0.0, length: 1.0, width: 4.0, height: 2.0}\n"
 
 
 def checkout_copy(tmp_path):
@@ -34,7 +33,7 @@ def dry_run(snakefile_root, workdir, *args, overlays=()):
 
 def test_a_wider_wall_reruns_the_evaluation_and_no_learning(smoke_study, tmp_path):
     overlay = tmp_path / "wide.yaml"
-    overlay.write_text(WIDE)
+    overlay.write_text(WIDE + "\n")
     jobs = planned(snakemake(smoke_study, "-n", overlays=[overlay]))
     assert jobs.get("evaluate", 0) > 0 and jobs.get("scene") == 2 and not LEARNING & set(jobs)
 
@@ -125,9 +124,8 @@ def test_a_bad_scenario_is_named_with_its_key(tmp_path, overlay, message):
 
 
 def two_scenarios(tmp_path):
-    overlay = tmp_path / "two.yaml"
-    overlay.write_text("scenarios:\n  narrow: {}\n  wide:\n" + "".join(f"    {line}\n" for line in WIDE.splitlines()))
-    return overlay
+    """narrow, the study's own config, and wide, a wider wall: as in conftest's scenario_study."""
+    return scenario_file(tmp_path / "two.yaml", {name: SCENARIOS[name] for name in ("narrow", "wide")})
 
 
 def test_scenarios_learn_once_and_evaluate_each_scene(tmp_path):
@@ -139,14 +137,16 @@ def test_scenarios_learn_once_and_evaluate_each_scene(tmp_path):
     assert both["sratio"] == 2 and both["compare"] == 1
 
 
-def test_scenarios_run_side_by_side_and_share_what_they_do_not_change(smoke_study, tmp_path):
-    workdir = tmp_path / "study"
-    shutil.copytree(smoke_study, workdir, symlinks=True)
+def test_scenarios_run_side_by_side_and_share_what_they_do_not_change(smoke_study, scenario_study, tmp_path):
     overlay = two_scenarios(tmp_path)
-    jobs = planned(snakemake(workdir, "-n", "scenarios", overlays=[overlay]))
+    jobs = planned(snakemake(smoke_study, "-n", "scenarios", overlays=[overlay]))
     assert not LEARNING & set(jobs) and jobs["evaluate"] >= 12  # the wide scene's own runs only
+    # that plan ran in the scenario study (narrow and wide beside p3wide): this file adds its comparison
+    workdir = tmp_path / "study"
+    shutil.copytree(scenario_study, workdir, symlinks=True)
     run = snakemake(workdir, "scenarios", overlays=[overlay])
     assert run.returncode == 0, run.stderr[-3000:]
+    assert not (LEARNING | {"scene", "evaluate"}) & set(planned(run))
     results = workdir / "results"
     narrow, wide = results / "scenarios/narrow/tables", results / "scenarios/wide/tables"
     assert (narrow / "sratio.csv").read_bytes() == (results / "tables/sratio.csv").read_bytes()

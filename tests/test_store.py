@@ -1,7 +1,8 @@
-"""Results stored by what produced them (issue 34): on a finished smoke `scenarios` run, an
-ordinary edit of the scenario file (removing, reordering, renaming a scenario, moving its
-overlay into the base config) plans no learning or evaluation; comparisons of two scenario
-files live side by side; forcing a stage works; --report in either form; a dry run writes nothing."""
+"""Results stored by what produced them (issue 34): on a finished smoke `scenarios` run (the
+scenario_study fixture of conftest.py: narrow, wide and p3wide), an ordinary edit of the scenario
+file (removing, reordering, renaming a scenario, moving its overlay into the base config) plans
+no learning or evaluation; comparisons of two scenario files live side by side; forcing a stage
+works; --report in either form; a dry run writes nothing."""
 
 import os
 import shutil
@@ -10,29 +11,10 @@ import sys
 
 import pytest
 
-from conftest import ROOT, snakemake
+from conftest import P3, ROOT, SCENARIOS, scenario_file, snakemake  # and the scenario_study fixture
 from test_workflow import planned
 
 COMPUTED = {"model", "scene", "predefined", "adapted", "taskbased", "evaluate", "execute", "realitygap"}
-P3 = "pso: {iterations: 3}"
-WIDE = "scene: {obstacles: [{x: 10.0, y: 0.0, length: 1.0, width: 4.0, height: 2.0}]}"
-THREE = {"same": "{}", "p3": f"{{{P3}}}", "p3wide": f"{{{P3}, {WIDE}}}"}
-
-
-def scenario_file(path, scenarios: dict):
-    path.write_text("scenarios:\n" + "".join(f"  {name}: {overlay}\n" for name, overlay in scenarios.items()))
-    return path
-
-
-@pytest.fixture(scope="module")
-def scenario_study(smoke_study, tmp_path_factory):
-    """The smoke study with three scenarios run beside it: same, p3 (3 PSO iterations), p3wide (p3, a wider wall)."""
-    workdir = tmp_path_factory.mktemp("store") / "study"
-    shutil.copytree(smoke_study, workdir, symlinks=True)
-    overlay = scenario_file(workdir.parent / "three.yaml", THREE)
-    run = snakemake(workdir, "scenarios", overlays=[overlay])
-    assert run.returncode == 0, run.stderr[-3000:]
-    return workdir
 
 
 def plans_nothing_computed(workdir, *overlays, target="scenarios"):
@@ -43,9 +25,11 @@ def plans_nothing_computed(workdir, *overlays, target="scenarios"):
 
 @pytest.mark.parametrize("edit", ["removed", "reordered", "renamed"])
 def test_an_edit_of_the_scenario_file_plans_no_learning_or_evaluation(scenario_study, tmp_path, edit):
-    scenarios = {"removed": {"same": THREE["same"], "p3wide": THREE["p3wide"]},
-                 "reordered": dict(reversed(list(THREE.items()))),
-                 "renamed": {"same": THREE["same"], "p3x": THREE["p3"], "p3wide": THREE["p3wide"]}}[edit]
+    # removed and renamed: wide, the first holder of the scenes' key it shares with p3wide
+    narrow, wide, p3wide = SCENARIOS.values()
+    scenarios = {"removed": {"narrow": narrow, "p3wide": p3wide},
+                 "reordered": dict(reversed(list(SCENARIOS.items()))),
+                 "renamed": {"narrow": narrow, "widex": wide, "p3wide": p3wide}}[edit]
     plans_nothing_computed(scenario_study, scenario_file(tmp_path / "three.yaml", scenarios))
 
 
@@ -57,13 +41,17 @@ def test_a_scenario_overlay_moved_into_the_base_config_plans_no_learning_or_eval
 
 def test_the_study_folder_links_to_the_store(scenario_study):
     results = scenario_study / "results"
-    shown = results / "scenarios/p3/primitives/lizard/predefined.json"
+    shown = results / "scenarios/p3wide/primitives/lizard/predefined.json"
     assert shown.is_symlink() and shown.resolve().is_relative_to((results / "store").resolve())
-    assert (results / "primitives/lizard/predefined.json").resolve() == \
-        (results / "scenarios/same/primitives/lizard/predefined.json").resolve()  # same key, one file
-    assert shown.resolve() != (results / "primitives/lizard/predefined.json").resolve()
-    assert (results / "scenarios/p3wide/primitives/lizard/predefined.json").resolve() == shown.resolve()
-    assert "results/scenarios/p3/primitives/lizard/predefined.json" in (results / "scenarios/p3/stored/predefined.csv").read_text()
+    plain = (results / "primitives/lizard/predefined.json").resolve()
+    assert plain == (results / "scenarios/narrow/primitives/lizard/predefined.json").resolve()  # same key, one file
+    assert shown.resolve() != plain
+    assert (results / "scenarios/wide/primitives/lizard/predefined.json").resolve() == plain  # a wall learns nothing
+    assert (results / "scenarios/wide/trials/lizard/r/none.csv").resolve() != (results / "trials/lizard/r/none.csv").resolve()
+    scene = (results / "scenarios/wide/scenes/lizard.xml").resolve()
+    assert scene == (results / "scenarios/p3wide/scenes/lizard.xml").resolve() != (results / "scenes/lizard.xml").resolve()
+    assert "results/scenarios/p3wide/primitives/lizard/predefined.json" in \
+        (results / "scenarios/p3wide/stored/predefined.csv").read_text()
 
 
 def test_two_scenario_files_keep_both_comparisons(scenario_study, tmp_path):
@@ -72,7 +60,7 @@ def test_two_scenario_files_keep_both_comparisons(scenario_study, tmp_path):
     first = workdir / "results/comparisons/three"
     before = {p.name: p.read_bytes() for p in first.glob("*.*")}
     assert {"summary.csv", "paired.csv", "spread.csv", "comparison.png"} <= set(before)
-    other = scenario_file(tmp_path / "other.yaml", {"same": THREE["same"], "p3": THREE["p3"]})
+    other = scenario_file(tmp_path / "other.yaml", {"narrow": SCENARIOS["narrow"], "p3wide": SCENARIOS["p3wide"]})
     run = snakemake(workdir, "scenarios", overlays=[other])
     assert run.returncode == 0, run.stderr[-3000:]
     assert (workdir / "results/comparisons/other/summary.csv").is_file()
