@@ -151,3 +151,20 @@ def test_a_study_of_the_layout_before_the_store_migrates_recomputing_nothing(smo
     moved = snakemake(workdir, "migrate")
     assert moved.returncode == 0 and "migrate: moved" in moved.stdout + moved.stderr, moved.stderr[-3000:]
     plans_nothing_computed(workdir, target="all")
+
+
+def test_two_robots_of_the_same_bytes_share_a_key_and_each_runs_with_a_study_that_models_it(tmp_path):
+    from modexp import config as cfg, study
+    from modexp.provenance import code_hash
+
+    shutil.copy(ROOT / "config/robots/quadropod.yaml", tmp_path / "twin.yaml")
+    plain = cfg.load(ROOT, ROOT / "config/smoke.yaml")
+    twin = cfg.load(ROOT, ROOT / "config/smoke.yaml", {"robots": ["twin"], "robot_dir": [str(tmp_path)]})
+    studies = study.Studies({study.PLAIN: plain, "results/scenarios/twin/": twin},
+                            {stage.command: code_hash(stage.command) for stage in study.STAGES.values()})
+    key = studies.key(study.PLAIN, "predefined", "quadropod")
+    assert studies.key("results/scenarios/twin/", "predefined", "twin") == key  # computed once
+    assert studies.root_of(key, "quadropod") == study.PLAIN
+    assert studies.root_of(key, "twin") == "results/scenarios/twin/"  # the plain study has no twin.yaml
+    with pytest.raises(study.ConfigError, match="no stage of lizard"):
+        studies.root_of(key, "lizard")

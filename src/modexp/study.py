@@ -205,7 +205,7 @@ class Studies:
         self.configs = configs
         self.code = code  # a stage's code hash by its command
         self._keys: dict = {}
-        self._roots: dict = {}  # a key's folder name: a study with that key (any: they compute the same)
+        self._roots: dict = {}  # (key, robot): a study with that robot's stage of that key (any: they compute the same)
 
     def key(self, root: str, stage: str, robot: str, strategy: str | None = None) -> str:
         """The hash of all a stage's outputs of one robot depend on (per strategy for the runs)."""
@@ -224,7 +224,7 @@ class Studies:
                     parts[up] = self.key(root, up, robot)
             key = hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()[:KEY_LENGTH]
             self._keys[memo] = key
-            self._roots.setdefault(key, root)
+            self._roots.setdefault((key, robot), root)
         return self._keys[memo]
 
     def path(self, root: str, stage: str, robot: str, broken: str = "none", strategy: str | None = None) -> str:
@@ -234,18 +234,20 @@ class Studies:
             strategy = None
         return stored(self.key(root, stage, robot, strategy if stage in RUNS else None), stage, robot, broken, strategy)
 
-    def root_of(self, key: str) -> str:
-        """A study whose stage has this key: its config is the one the stored job runs with."""
-        if key not in self._roots:
+    def root_of(self, key: str, robot: str) -> str:
+        """A study whose stage of this robot has this key: its config is the one the stored job
+        runs with. Two robot files with the same bytes share a key, not a study: the robot's name
+        picks one that models it."""
+        if (key, robot) not in self._roots:
             for root, config in self.configs.items():
-                for robot in study_robots(config):
+                for modelled in study_robots(config):
                     for stage in STAGES:
                         for strategy in (config["strategies"] if stage in RUNS else [None]):
-                            self.key(root, stage, robot, strategy)
-        if key not in self._roots:
-            raise ConfigError(f"{STORE}{key}: no stage of this config's studies has this key (a stored result of"
-                              " another config or code: run with that config to use it)")
-        return self._roots[key]
+                            self.key(root, stage, modelled, strategy)
+        if (key, robot) not in self._roots:
+            raise ConfigError(f"{STORE}{key}: no stage of {robot} in this config's studies has this key (a stored"
+                              " result of another config or code: run with that config to use it)")
+        return self._roots[(key, robot)]
 
     def legacy_path(self, root: str, stage: str, robot: str, broken: str = "none", strategy: str | None = None):
         """Where the layout before the store kept the output: under the first study (plain first,

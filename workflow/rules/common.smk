@@ -54,7 +54,7 @@ def root_of(wildcards):
     """The study a job runs for: its root (results/, a scenario's), or for a stored stage
     (results/store/{key}/) any study with that key: they compute the same."""
     key = wildcards.get("key")
-    return STUDIES.root_of(key) if key else wildcards.get("root", study.PLAIN)
+    return STUDIES.root_of(key, wildcards.robot) if key else wildcards.get("root", study.PLAIN)
 
 
 def of(wildcards):
