@@ -38,6 +38,13 @@ def test_a_wider_wall_reruns_the_evaluation_and_no_learning(smoke_study, tmp_pat
     assert jobs.get("evaluate", 0) > 0 and jobs.get("scene") == 2 and not LEARNING & set(jobs)
 
 
+def test_a_fig8_example_more_reruns_no_evaluation_and_no_fig13(smoke_study, tmp_path):
+    overlay = tmp_path / "example.yaml"
+    overlay.write_text("rrt: {examples: {quadropod: [2-6, none]}}\n")  # the healthy set: in the study already
+    jobs = planned(snakemake(smoke_study, "-n", overlays=[overlay]))
+    assert jobs.get("fig08", 0) >= 1 and not (LEARNING | {"evaluate", "execute", "fig13_runs"}) & set(jobs), jobs
+
+
 @pytest.mark.parametrize("module", ["cli", "figures"])
 def test_an_unused_function_in_the_cli_or_the_figures_reruns_no_learning_or_evaluation(smoke_study, tmp_path, module):
     copy = checkout_copy(tmp_path)
