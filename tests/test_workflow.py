@@ -1,5 +1,6 @@
 """The whole workflow on the smoke config, in a temporary directory, then its report."""
 
+import hashlib
 import subprocess
 import sys
 
@@ -99,8 +100,6 @@ def test_lint_is_clean_but_for_the_environment_lint_kept_on_purpose():
 def test_every_result_file_is_byte_identical_at_any_thread_count(smoke_study, tmp_path):
     """Results are pure functions of config, code and seed: no timings, no dependence on the
     threads (2 in the smoke study, 1 here) or the order jobs run in (one job per failure set)."""
-    import hashlib
-
     run = snakemake(tmp_path, "--config", "threads=1")
     assert run.returncode == 0, run.stderr[-3000:]
 
@@ -175,3 +174,29 @@ def test_the_budget_extension_changes_nothing_defined_at_k_max(smoke_study, tmp_
     at_k_max = budget[budget.k == 8].set_index(["robot", "strategy", "broken"]).sratio.sort_index()
     sratio = pd.read_csv(long / "tables/sratio.csv").set_index(["robot", "strategy", "broken"]).sratio.sort_index()
     assert at_k_max.equals(sratio)
+
+
+# The smoke study's primitives and s-ratios at 97e8c10, the commit before issue 35's options
+# (primitives.start, rrt.turned_over): with both defaults they must not change. Sets learned
+# only since (Fig. 11's and Fig. 13's 3-7 and 2-6) are not here. A deliberate change of learning
+# or planning changes them: say so in the commit and write the new digests here.
+BEFORE_ISSUE_35 = {
+    "results/primitives/lizard/adapted/3.json": "efbd75276d55dbe4ecadf53e45f0562daf1bbf4065ca42b823dcea75e15973f3",
+    "results/primitives/lizard/adapted/none.json": "8e5faea80e256ebc8f8756937c637b706becdefb05fbaf7a73d4fbf46e3ae143",
+    "results/primitives/lizard/executed/r/3-7.json": "6941f9d3e9ccce62ef7e62bf66a5975f449d1d15cdcf3a0369b8ef4ece4c4c34",
+    "results/primitives/lizard/predefined.json": "3bbcc456ad05f35a5528cc997d651d98fe873af29ad8ece9f9c7bdd196983428",
+    "results/primitives/lizard/taskbased/3.json": "c2e54c08bfeef6ef70241813729e59019a63c54a815a091728f0bd8cd99b8d67",
+    "results/primitives/lizard/taskbased/none.json": "434615d03fa8d9578776e109f94f56e75750366e0946363b0d2c491acfe0ee04",
+    "results/primitives/quadropod/adapted/6.json": "8678f11bd4077ff6e364d3d9809bf59d26ae26599f11c0c4ffdba718691642d2",
+    "results/primitives/quadropod/adapted/none.json": "b772d97257d96308d38a54719ab0c1c0f7b5e4973119a153637f91fb91893bfe",
+    "results/primitives/quadropod/executed/r/2-6.json": "6ff66c84413533085aae08a857740e11be162ee0da044df47308d86b48f12a8a",
+    "results/primitives/quadropod/predefined.json": "21c31bd10903d64847ffd7dcc5e50b987caa47a26190c15931680273a6717198",
+    "results/primitives/quadropod/taskbased/6.json": "93e2970eb563ff4275c1a779ac461343576d9124b0110eff4ceb5ca50dcf348b",
+    "results/primitives/quadropod/taskbased/none.json": "e34209ffa4d15b94fb3c61de23ad12aa2251c6638a25c32cd244c4aaa79e6bfa",
+    "results/tables/sratio.csv": "59eb9018cc0b807dee25843c28da800aeb416747432f98f278ac62937e3363f2",
+}
+
+
+def test_with_both_defaults_the_primitives_and_sratios_are_those_before_issue_35(smoke_study):
+    digests = {name: hashlib.sha256((smoke_study / name).read_bytes()).hexdigest() for name in BEFORE_ISSUE_35}
+    assert digests == BEFORE_ISSUE_35
