@@ -133,3 +133,20 @@ def test_the_planner_judges_edges_by_the_chosen_test(quadropod, monkeypatch):
     assert np.array(before.tree.pivots) == pytest.approx(np.array(runs["pivot"].tree.pivots))
     states = np.array(runs["robot"].tree.states)
     assert (quadropod.sim.upright(states, quadropod.start) >= 0).all()
+
+
+def test_the_convergence_figure_draws_a_chained_history_as_the_chained_cost_of_its_learner(monkeypatch):
+    from modexp import figures
+
+    drawn = []
+    monkeypatch.setattr(figures, "save", lambda fig, png: drawn.append(fig))
+    swarms = [[1.0, 2.0], [1.0, 4.0], [2.0, 2.0], [0.0, 4.0]]  # one history per cooperative swarm
+    chained = {"robot": "lizard", "failure": "none", "kind": "taskbased", "start": "chained", "history": swarms,
+               "infeasible": [0.5, 0.25], "primitives": []}
+    rest = {"robot": "quadropod", "failure": "none", "kind": "taskbased", "history": [[1.0, 2.0]], "primitives": []}
+    figures.convergence([chained, rest], "unused.png")
+    (lizard, _, _), (quadropod, _, _) = np.reshape(drawn[0].axes, (2, 3))
+    assert "chained hull" in lizard.get_ylabel() and "chained" not in quadropod.get_ylabel()
+    assert [t.get_text() for t in lizard.get_legend().get_texts()] == ["none (cooperative)"]
+    assert [t.get_text() for t in quadropod.get_legend().get_texts()] == ["none (single)"]  # a file without learner
+    assert list(lizard.lines[0].get_ydata()) == [1.0, 3.0]  # the swarms' mean

@@ -205,9 +205,11 @@ def convergence(learned: list[dict], png) -> None:
                 it = np.arange(1, len(j["history"][0]) + 1)
                 share = j.get("infeasible", [])
                 if j["kind"] == "taskbased":
-                    learner = j.get("learner", "single")  # files older than the key: the single swarm
+                    # a chained file keeps a history per swarm and names no learner; files older than the key: single
+                    learner = j.get("learner") or ("cooperative" if len(j["history"]) > 1 else "single")
                     style = LEARNER_STYLES[learner]
-                    ax_row[0].plot(it, j["history"][0], style, color=colour, lw=1.3,
+                    curve = np.nanmean(np.array(j["history"], dtype=float), axis=0)
+                    ax_row[0].plot(it, curve, style, color=colour, lw=1.3,
                                    label=f"{broken} ({learner})")
                     if share:
                         ax_row[2].plot(it, share, style, color=colour, lw=1.0)
@@ -218,8 +220,10 @@ def convergence(learned: list[dict], png) -> None:
                                    label=f"{broken} ({j['kind']})")
                     if share:
                         ax_row[2].plot(it, share, ":", color=colour, lw=1.0)
-        ax_row[0].set_ylabel(f"{robot}\nbest hull area [size$^2$]")
-        ax_row[1].set_ylabel("best D - d, mean of the 4 [sizes]")
+        # with primitives.start: chained a swarm's history is its chained cost: the mean over the starts
+        chained = "chained " if any(j.get("start") == "chained" for j in mine) else ""
+        ax_row[0].set_ylabel(f"{robot}\nbest {chained}hull area [size$^2$]")
+        ax_row[1].set_ylabel(f"best {chained}D - d, mean of the 4 [sizes]")
         ax_row[2].set_ylabel("infeasible rollouts [share]")
         ax_row[2].set_ylim(-0.03, 1.03)
         for ax in ax_row:
