@@ -150,3 +150,22 @@ def test_the_convergence_figure_draws_a_chained_history_as_the_chained_cost_of_i
     assert [t.get_text() for t in lizard.get_legend().get_texts()] == ["none (cooperative)"]
     assert [t.get_text() for t in quadropod.get_legend().get_texts()] == ["none (single)"]  # a file without learner
     assert list(lizard.lines[0].get_ydata()) == [1.0, 3.0]  # the swarms' mean
+
+
+def test_fig13_checks_a_plan_s_rest_with_the_planner_s_test(quadropod, monkeypatch):
+    """A replanning run keeps the rest of its plan only where the planner would have: with
+    rrt.turned_over its edges are judged by the same test."""
+    from modexp.fig13 import rest_of_plan
+
+    step = {"params": np.ravel(np.c_[np.full(quadropod.m, 0.8), np.zeros(quadropod.m), np.full(quadropod.m, 3.0),
+                                     np.linspace(0, 6, quadropod.m)]).tolist(), "tau": quadropod.settings["cpg"]["tau"]}
+    tests = []
+    judged = quadropod.sim.judged
+    monkeypatch.setattr(quadropod.sim, "judged", lambda outcome, rest, test: tests.append(test) or judged(outcome, rest, test))
+    rrt = dict(quadropod.settings["rrt"], turned_over="robot", d_goal=0.01)
+    kept, rollouts = rest_of_plan(quadropod, [step, step], Failure(), quadropod.start, np.array([100.0, 0.0]), rrt)
+    assert kept is None and tests == ["robot"] * rollouts  # far from the goal: dropped, every step judged
+    tests.clear()
+    rrt.pop("turned_over")
+    rest_of_plan(quadropod, [step], Failure(), quadropod.start, np.array([100.0, 0.0]), rrt)
+    assert tests == ["pivot"]

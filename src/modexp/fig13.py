@@ -265,6 +265,7 @@ def rest_of_plan(learner: Learner, steps: list, failure: Failure, start: np.ndar
     dt, kept, ends, state = learner.sim.model.opt.timestep, [], [], start
     for k, step in enumerate(steps):
         outcome = learner.simulate(np.ravel(step["params"])[None], failure, state, steps=int(round(step["tau"] / dt)))
+        outcome = learner.sim.judged(outcome, learner.start, rrt.get("turned_over", "pivot"))  # the planner's test
         if not outcome.feasible[0]:
             return None, k + 1
         inside = np.linalg.norm(outcome.pivot[0, 1:, :2] / learner.size - goal, axis=1) < rrt["d_goal"]
