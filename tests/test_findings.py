@@ -1,4 +1,6 @@
+import importlib
 import math
+import re
 import shutil
 import subprocess
 import sys
@@ -11,24 +13,30 @@ from modexp.findings import BARS, CALIBRATION, NO, NOT_SHOWN, YES, Evidence, jud
 from conftest import ROOT
 
 EVIDENCE = ROOT / "docs/evidence"
-BEGIN, END = "<!-- begin: python -m modexp.findings docs/evidence -->\n", "<!-- end: python -m modexp.findings docs/evidence -->"
 NAN = math.nan
+# A table docs/ holds as a command printed it, between markers that name the command (run from the checkout).
+BLOCK = re.compile(r"<!-- begin: python -m (modexp\.(?:findings|chains)) ([^>]*?) -->\n(.*?)<!-- end: python -m \1 \2 -->",
+                   re.S)
 
 
-def committed() -> str:
-    """What docs/REPRODUCTION.md holds between its findings markers."""
-    text = (ROOT / "docs/REPRODUCTION.md").read_text()
-    assert text.count(BEGIN) == 1 and text.count(END) == 1, "REPRODUCTION.md: one pair of findings markers"
-    return text.split(BEGIN)[1].split(END)[0]
+def committed() -> list[tuple[str, str, str]]:
+    """Every (module, arguments, table) docs/*.md holds between a command's markers."""
+    return [block for page in sorted((ROOT / "docs").glob("*.md")) for block in BLOCK.findall(page.read_text())]
 
 
 def evidence_study():
     return findings.load(EVIDENCE, ROOT / "docs/scenarios/seeds", ROOT / "docs/morphology")
 
 
-def test_the_committed_findings_table_is_what_the_command_prints():
-    assert committed() == findings.markdown(evidence_study()), \
-        "stale: paste python -m modexp.findings docs/evidence between REPRODUCTION.md's markers"
+def test_the_evidence_study_s_findings_are_committed():
+    assert any(args == "docs/evidence" for module, args, _ in committed() if module == "modexp.findings")
+
+
+@pytest.mark.parametrize("module, args, table", committed(), ids=lambda v: v if " " not in v else None)
+def test_a_committed_table_is_what_its_command_prints(module, args, table, capsys, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    assert importlib.import_module(module).main(args.split()) == 0
+    assert table == capsys.readouterr().out, f"stale: paste python -m {module} {args} between its markers"
 
 
 def test_an_interval_wholly_on_the_claims_side_is_yes_and_wholly_against_it_no():
