@@ -135,13 +135,14 @@ def test_the_planner_judges_edges_by_the_chosen_test(quadropod, monkeypatch):
     assert (quadropod.sim.upright(states, quadropod.start) >= 0).all()
 
 
-def test_the_convergence_figure_draws_a_chained_history_as_the_chained_cost_of_its_learner(monkeypatch):
+def test_the_convergence_figure_draws_a_chained_history_as_the_chained_cost_over_its_swarms(monkeypatch):
     from modexp import figures
 
     drawn = []
     monkeypatch.setattr(figures, "save", lambda fig, png: drawn.append(fig))
     swarms = [[1.0, 2.0], [1.0, 4.0], [2.0, 2.0], [0.0, 4.0]]  # one history per cooperative swarm
-    chained = {"robot": "lizard", "failure": "none", "kind": "taskbased", "start": "chained", "history": swarms,
+    chained = {"robot": "lizard", "failure": "none", "kind": "taskbased", "start": "chained", "learner": "cooperative",
+               "history": swarms,
                "infeasible": [0.5, 0.25], "primitives": []}
     rest = {"robot": "quadropod", "failure": "none", "kind": "taskbased", "history": [[1.0, 2.0]], "primitives": []}
     figures.convergence([chained, rest], "unused.png")

@@ -205,9 +205,9 @@ def convergence(learned: list[dict], png) -> None:
                 it = np.arange(1, len(j["history"][0]) + 1)
                 share = j.get("infeasible", [])
                 if j["kind"] == "taskbased":
-                    # a chained file keeps a history per swarm and names no learner; files older than the key: single
-                    learner = j.get("learner") or ("cooperative" if len(j["history"]) > 1 else "single")
+                    learner = j.get("learner", "single")  # files older than the key: the single swarm
                     style = LEARNER_STYLES[learner]
+                    # a chained file keeps a history per swarm (each best's chained hull in its context)
                     curve = np.nanmean(np.array(j["history"], dtype=float), axis=0)
                     ax_row[0].plot(it, curve, style, color=colour, lw=1.3,
                                    label=f"{broken} ({learner})")
