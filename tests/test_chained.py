@@ -16,7 +16,8 @@ from modexp.simulation import FEASIBLE, STATE, TURNED_OVER, Outcome, body_rotati
 
 class Toy(Learner):
     """A robot of pivot alone on a plane: x = (dx, flips) moves it dx forward along its heading
-    and, where `flips`, turns it over unless it starts from the rest pose."""
+    and, where `flips`, turns it over unless it starts from the rest pose; flips above 1 turn
+    it over from anywhere."""
 
     def simulate(self, x, failure, states=None, steps=None):
         x = np.atleast_2d(x)
@@ -24,7 +25,7 @@ class Toy(Learner):
         end = states.copy()
         end[:, 1] += x[:, 0] * self.size
         moved = np.abs(states[:, 1] - self.start[1]) > 1e-9
-        reason = np.where((x[:, 1] > 0) & moved, TURNED_OVER, FEASIBLE)
+        reason = np.where(((x[:, 1] > 0) & moved) | (x[:, 1] > 1), TURNED_OVER, FEASIBLE)
         path = np.stack([states, end], axis=1)
         return Outcome(end_state=end, pivot=path[:, :, 1:4], heading=np.zeros(len(x)), joints=np.zeros((len(x), 2, 0)),
                        reason=reason, touched=np.zeros(len(x), bool), states=path)
@@ -46,11 +47,13 @@ def test_a_primitive_that_turns_the_robot_over_when_run_twice_scores_worse_chain
         return lockstep.run(learner, [_chained_scores(learner, Failure(), x, candidates, ["forward"] * len(candidates))])[0]
 
     alone, _, simulations, _ = chained([(0, [0]), (1, [1])])  # each from rest and from its own end
-    assert alone[0] == -np.inf and alone[0] < rest[0]
-    assert alone[1] == pytest.approx(2.0, abs=0.1)  # B keeps its progress from its own end
+    assert alone[0] == pytest.approx((3.0 + 0.0) / 2, abs=0.1)  # turned over from its end: no move from there
+    assert alone[1] == pytest.approx(2.0, abs=0.1) and alone[1] > alone[0]  # B keeps its progress: chained, B wins
     assert simulations == 2 + 2
     in_set, _, _, _ = chained([(0, [0, 1]), (1, [0, 1])])  # ... and from the other primitive's end
-    assert in_set[0] == -np.inf and in_set[1] == pytest.approx(2.0, abs=0.1)
+    assert in_set[0] == pytest.approx(3.0 / 3, abs=0.1) and in_set[1] == pytest.approx(2.0, abs=0.1)
+    x[0, 1] = 2.0  # A turns over from rest too: its own run from rest scores the paper's worst
+    assert chained([(0, [0]), (1, [1])])[0][0] == -np.inf
 
 
 @pytest.mark.parametrize("kind, method", [("predefined", None), ("taskbased", "cooperative"), ("taskbased", "single")])
@@ -71,8 +74,26 @@ def test_chained_learning_spends_the_stated_simulations(quadropod, smoke_config,
     assert result["simulations"] <= per_iteration[method] * iterations + P + P * P  # runs from an infeasible start are skipped
     assert result["start"] == "chained" and all(np.isfinite(p["chained_cost"]) or p["chained_cost"] == -np.inf
                                                  for p in result["primitives"])
-    assert len(result["infeasible"]) == iterations
+    assert len(result["infeasible"]) == result["iterations"] == 1  # the smoke budget is less than one iteration's
     assert result == learn(learner, Failure(), seed_for(1, "quadropod", "none", kind))  # seeded
+    learner.settings["primitives"]["chained_budget"] = "iterations"
+    assert len(learn(learner, Failure(), seed_for(1, "quadropod", "none", kind))["infeasible"]) == iterations
+
+
+@pytest.mark.parametrize("kind", ["predefined", "taskbased"])
+def test_chained_learning_stays_within_the_paper_s_simulations(quadropod, smoke_config, kind):
+    """chained_budget simulations: iterations while the next at its most and the result fit the
+    rest learner's simulations for the set (P n iterations + P), here 4 x 10 x 30 + 4 = 1,204."""
+    config = copy.deepcopy(smoke_config)
+    config["primitives"]["start"] = "chained"
+    config["pso"].update(particles=10, iterations=30)
+    learner = copy.copy(quadropod)
+    learner.settings = json.loads(study.stage_settings(config, kind))
+    learn = learn_predefined if kind == "predefined" else learn_taskbased
+    result = learn(learner, Failure(), seed_for(1, "quadropod", "none", kind))
+    budget, most = 4 * 10 * 30 + 4, {"predefined": (4 + 40) * 5, "taskbased": 40 * 8 + 4 + 16}[kind]
+    assert 1 < result["iterations"] < 30 and len(result["infeasible"]) == result["iterations"]
+    assert budget - most - 20 < result["simulations"] <= budget  # stopped where one more might not have fit
 
 
 def tipped(model: mujoco.MjModel, angle: float) -> np.ndarray:

@@ -5,10 +5,9 @@
 # robots, 20 more from generators never used (robots 25-44: each robot k is drawn from its own
 # generator seeded by (2015, k), so these are shapes nobody has looked at), the Dog and the S-bot,
 # all healthy, with r and m, at the paper's settings.
-# Chained learning is run at the paper's simulation budget (8,004 a set and stage): 19 PSO
-# iterations for r's predefined primitives, 12 for m's task-based ones (docs/scenarios.md), so
-# r and m are scenarios of their own. The 100-iteration chained learner (42,020 and 66,020
-# simulations) is config/scenarios/chains_full.yaml.
+# Chained learning runs at the paper's simulation budget (8,004 a set and stage, the default
+# primitives.chained_budget: simulations; docs/scenarios.md). The 100-iteration chained learner
+# (up to 42,020 and 66,020 simulations) is config/scenarios/chains_full.yaml.
 # Run: snakemake scenarios --cores 2 --configfile config/morphology.yaml config/scenarios/chains.yaml
 # Outputs: results/scenarios/{rest,...}/, the comparison results/comparisons/chains/ (docs/scenarios/chains/).
 morphology: {count: 44}
@@ -19,7 +18,5 @@ scenarios:
     strategies: [r, m]
     failures: {levels: [0], sample: null}
   rest_robot: {<<: *shapes, rrt: {turned_over: robot}}
-  chained_r: {<<: *shapes, strategies: [r], primitives: {start: chained}, pso: {iterations: 19}}
-  chained_m: {<<: *shapes, strategies: [m], primitives: {start: chained}, pso: {iterations: 12}}
-  chained_r_robot: {<<: *shapes, strategies: [r], primitives: {start: chained}, pso: {iterations: 19}, rrt: {turned_over: robot}}
-  chained_m_robot: {<<: *shapes, strategies: [m], primitives: {start: chained}, pso: {iterations: 12}, rrt: {turned_over: robot}}
+  chained: {<<: *shapes, primitives: {start: chained}}
+  chained_robot: {<<: *shapes, primitives: {start: chained}, rrt: {turned_over: robot}}

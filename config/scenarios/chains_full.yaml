@@ -1,8 +1,9 @@
-# Primitives that chain at five to eight times the paper's budget (issue 35): the chained learner
-# with the paper's 100 PSO iterations, 42,020 simulations a set and stage for r's predefined
-# primitives and 66,020 for m's task-based ones (against 8,004: docs/scenarios.md), on the shapes
-# of config/scenarios/chains.yaml. It tells whether a miss at the paper's budget
-# (chains.yaml's chained_r, chained_m) is the budget's. Its `rest` is chains.yaml's (shared by key).
+# Primitives that chain at up to five to eight times the paper's budget (issue 35): the chained
+# learner with the paper's 100 PSO iterations whatever they cost (primitives.chained_budget:
+# iterations), up to 42,020 simulations a set and stage for r's predefined primitives and 66,020
+# for m's task-based ones (against 8,004: docs/scenarios.md), on the shapes of
+# config/scenarios/chains.yaml. It tells whether a miss at the paper's budget (chains.yaml's
+# chained) is the budget's. Its `rest` is chains.yaml's (shared by key).
 # Run after chains.yaml, in the same folder:
 #   snakemake scenarios --cores 2 --configfile config/morphology.yaml config/scenarios/chains_full.yaml
 # Outputs: the comparison results/comparisons/chains_full/ (docs/scenarios/chains/full/).
@@ -13,4 +14,4 @@ scenarios:
     robot_dir: [results/morphology/robots]
     strategies: [r, m]
     failures: {levels: [0], sample: null}
-  chained_full: {<<: *shapes, primitives: {start: chained}}
+  chained_full: {<<: *shapes, primitives: {start: chained, chained_budget: iterations}}

@@ -11,11 +11,8 @@ scenarios:
     robot_dir: [results/morphology/robots]
     strategies: [r, m]
     failures: {levels: [0], sample: null}
-  chained_r: &chained_r {<<: *shapes, strategies: [r], primitives: {start: chained}, pso: {iterations: 19}}
-  chained_m: &chained_m {<<: *shapes, strategies: [m], primitives: {start: chained}, pso: {iterations: 12}}
+  chained: &chained {<<: *shapes, primitives: {start: chained}}
   rest_s2016: {<<: *shapes, seed: 2016}
-  chained_r_s2016: {<<: *chained_r, seed: 2016}
-  chained_m_s2016: {<<: *chained_m, seed: 2016}
+  chained_s2016: {<<: *chained, seed: 2016}
   rest_s2017: {<<: *shapes, seed: 2017}
-  chained_r_s2017: {<<: *chained_r, seed: 2017}
-  chained_m_s2017: {<<: *chained_m, seed: 2017}
+  chained_s2017: {<<: *chained, seed: 2017}

@@ -9,7 +9,8 @@ RRT-MP runs each primitive from wherever the last one ended, and a primitive sco
 alone can win its cost from the rest pose (unfolding, tipping forward) rather than from a
 gait that repeats. With primitives.start = chained (default rest, the paper's) each learner
 keeps its cost but measures it from the planner's starts too (_chained_scores): two batches
-an iteration and about 5 to 8 times the rollouts (_chained_job).
+an iteration and about 5 to 8 times the rollouts, so fewer iterations within the paper's
+simulations a set (_chained_job).
 """
 
 from __future__ import annotations
@@ -267,27 +268,35 @@ def chained(learner: Learner) -> bool:
     return learner.settings["primitives"].get("start", "rest") == "chained"
 
 
-def _chained_scores(learner: Learner, failure: Failure, x: np.ndarray, candidates: list, directions) -> lockstep.Job:
+def _chained_scores(learner: Learner, failure: Failure, x: np.ndarray, candidates: list, directions,
+                    whole: bool = False) -> lockstep.Job:
     """The chained cost of candidate sets of primitives, in two batches of rollouts.
 
     `x` holds the distinct x^p rows; a candidate is (own, members): its own row and the rows
-    of the set it would plan with (itself included). Its starts are the rest pose and the end,
-    from rest, of each member feasible from there (its own end: x run twice; another's: the
-    two-step chain). From each start it is scored by its learner's cost measured from that
-    start: with `directions` (one per candidate) D - d of its own run towards a virtual goal
-    placed from the start's pivot in its direction relative to the start's heading; without,
-    the hull area of every member's end point from that start. The score is the mean over the
-    starts, -inf when any of its runs is infeasible (as the paper's cost treats one from rest).
-    Runs shared by candidates (the context's members) are simulated once. Returns the scores,
-    the rest batch's outcome, the simulations and the share of them that was infeasible."""
+    of the set it would plan with (itself included; with `whole`, the single task-based swarm,
+    a particle is its whole set).
+    Its starts are the rest pose and the end, from rest, of each member feasible from there
+    (its own end: x run twice; another's: the two-step chain). From each start it is scored by
+    its learner's cost measured from that start: with `directions` (one per candidate) D - d
+    of its own run towards a virtual goal placed from the start's pivot in its direction
+    relative to the start's heading; without, the hull area of every member's end point from
+    that start. The score is the mean over the starts. A run of its own that is infeasible
+    from rest scores -inf, the paper's cost; any other infeasible run (turned over, diverged)
+    ends where it started, as the planner gains nothing from it: D - d 0, its end point the
+    start's pivot. So a candidate is penalised by each start it fails from, not rejected for
+    one: a strict rejection left the swarms of shapes that mostly turn over without a single
+    scored candidate (docs/REPRODUCTION.md, "Primitives that chain"). Runs shared by
+    candidates (the context's members) are simulated once. Returns the scores, the rest
+    batch's outcome, the simulations and the share of them that was infeasible."""
     first = yield lockstep.Request(x, failure)
     runs: dict[tuple[int, int], int] = {}
     plans = []
     for own, members in candidates:
-        needed = [own] if directions is not None else list(members)
-        starts = [s for s in members if first.feasible[s]] if all(first.feasible[needed]) else []
+        needed = [own] if directions is not None else list(members)  # what runs from each start
+        owned = list(members) if whole else [own]
+        starts = [s for s in members if first.feasible[s]] if first.feasible[owned].all() else None
         plans.append((needed, starts))
-        for start in starts:
+        for start in starts or ():
             for row in needed:
                 runs.setdefault((row, start), len(runs))
     pairs = list(runs)
@@ -299,7 +308,7 @@ def _chained_scores(learner: Learner, failure: Failure, x: np.ndarray, candidate
     rest = (learner.start_pivot(), learner.start_heading())
     scores = np.full(len(candidates), cost.WORST)
     for c, (needed, starts) in enumerate(plans):
-        if not starts:
+        if starts is None:
             continue
         values = []
         for start in [None, *starts]:
@@ -308,12 +317,13 @@ def _chained_scores(learner: Learner, failure: Failure, x: np.ndarray, candidate
             else:
                 pivot, heading = first.pivot[start, -1] / size, float(first.heading[start])
                 out, rows = second, [runs[(r, start)] for r in needed]
-            ends, ok = out.pivot[rows, -1] / size, out.feasible[rows]
+            ok = out.feasible[rows]
+            ends = np.where(ok[:, None], out.pivot[rows, -1] / size, np.asarray(pivot)[None])  # infeasible: no move
             if directions is not None:
                 goal = cost.virtual_goal(pivot, heading, directions[c], vg)
-                values.append(float(cost.progress(pivot, ends, goal[None], ok)[0]))
+                values.append(float(cost.progress(pivot, ends, goal[None], True)[0]))
             else:
-                values.append(cost.hull_area(ends[:, :2]) if ok.all() else cost.WORST)
+                values.append(cost.hull_area(ends[:, :2]))
         scores[c] = np.mean(values)
     feasible = np.concatenate([first.feasible, second.feasible if second is not None else np.zeros(0, bool)])
     return scores, first, len(x) + len(pairs), _infeasible_share(feasible)
@@ -336,14 +346,22 @@ def _chained_job(learner: Learner, failure: Failure, kind: str, names, swarms, d
 
     Rollouts per PSO iteration, at most (P primitives or swarms, n particles): one swarm per
     primitive (P + P n)(1 + P) for D - d, P n (2 P) + P + P^2 for the hull; single swarm
-    n (K + K^2); the paper's rest cost P n. Then P + P^2 for the result.
+    n (K + K^2); the paper's rest cost P n. Then P + P^2 for the result. With
+    primitives.chained_budget = simulations (the default) the swarms run iterations, up to
+    pso.iterations, while the next one at its most and the result stay within the paper's
+    learner's simulations for the set (P n pso.iterations + P: 8,004); at least one. Runs
+    from an infeasible start are not simulated, so the iterations a set gets vary with how
+    often its candidates turn over. With `iterations` they run pso.iterations whatever the cost.
     """
     P = len(names)
     n = len(swarms[0].x)
     m4 = learner.bounds()[0].size
     single = swarms[0].lo.size != m4  # one swarm over the whole set
-    infeasible, simulations = [], 0
-    for iteration in range(learner.settings["pso"]["iterations"]):
+    iterations = learner.settings["pso"]["iterations"]
+    budget = P * n * iterations + P if learner.settings["primitives"].get("chained_budget", "simulations") == \
+        "simulations" else np.inf
+    infeasible, simulations, iteration = [], 0, 0
+    while iteration < iterations:
         if single:
             x = swarms[0].ask().reshape(-1, m4)
             candidates = [(i * P, list(range(i * P, (i + 1) * P))) for i in range(n)]
@@ -354,7 +372,11 @@ def _chained_job(learner: Learner, failure: Failure, kind: str, names, swarms, d
             candidates += [(row, context) for row in context]
         dirs = None if directions is None else [directions[c[0] // n] if c[0] < P * n else directions[c[0] - P * n]
                                                 for c in candidates]
-        scores, _, sims, share = yield from _chained_scores(learner, failure, x, candidates, dirs)
+        most = len(x) + len({(row, start) for own, members in candidates for start in members
+                             for row in ([own] if directions is not None else members)})
+        if iteration and simulations + most + P + P * P > budget:
+            break
+        scores, _, sims, share = yield from _chained_scores(learner, failure, x, candidates, dirs, single)
         simulations += sims
         infeasible.append(share)
         if single:
@@ -364,11 +386,12 @@ def _chained_job(learner: Learner, failure: Failure, kind: str, names, swarms, d
                 same = (swarm.pbest == swarm.best).all(axis=1)
                 swarm.rescore(np.where(same, -scores[P * n + k], swarm.pbest_cost), -scores[P * n + k])
                 swarm.tell(-scores[k * n:(k + 1) * n])
-        log.info("%s iteration %d/%d best chained cost: %s", failure.name, iteration + 1,
-                 learner.settings["pso"]["iterations"], " ".join(f"{-s.best_cost:.3f}" for s in swarms))
+        iteration += 1
+        log.info("%s iteration %d (at most %d) best chained cost: %s", failure.name, iteration, iterations,
+                 " ".join(f"{-s.best_cost:.3f}" for s in swarms))
     best = swarms[0].best.reshape(P, m4) if single else np.array([s.best for s in swarms])
     candidates = [(k, list(range(P))) for k in range(P)]
-    chained_cost, outcome, sims, _ = yield from _chained_scores(learner, failure, best, candidates, directions)
+    chained_cost, outcome, sims, _ = yield from _chained_scores(learner, failure, best, candidates, directions, single)
     paper = (predefined_costs(learner, names, outcome) if directions is not None
              else np.full(P, _hull_cost(learner, outcome, 1)[0]))
     primitives = learner.describe(names, best, outcome, paper)
@@ -378,6 +401,7 @@ def _chained_job(learner: Learner, failure: Failure, kind: str, names, swarms, d
         "kind": kind,
         "failure": failure.name,
         "start": "chained",
+        "iterations": iteration,
         "primitives": primitives,
         "history": [[-c for c in s.history] for s in swarms],
         "infeasible": infeasible,

@@ -43,7 +43,7 @@ class Stage:
 
 
 LEARN = ("seed", "module", "cpg", "pso")
-PREDEFINED = {"physics": ("backend",), "primitives": ("predefined", "virtual_goal", "start")}  # the task-based keys do not rerun r and a
+PREDEFINED = {"physics": ("backend",), "primitives": ("predefined", "virtual_goal", "start", "chained_budget")}  # the task-based keys do not rerun r and a
 STAGES = {
     "model": Stage(("module", "servo"), {"scene": ("start",), "physics": MODEL_PHYSICS}, "cli:cmd_model"),
     # the robot in the scene, for the planner; learning never reaches the obstacles, so it
@@ -51,7 +51,8 @@ STAGES = {
     "scene": Stage(("module", "servo"), {"scene": ("start", "obstacles"), "physics": MODEL_PHYSICS}, "cli:cmd_model"),
     "predefined": Stage(LEARN, PREDEFINED, "cli:_learn", ("model",)),
     "adapted": Stage(LEARN, PREDEFINED, "cli:_learn", ("model", "predefined")),
-    "taskbased": Stage(LEARN, {"physics": ("backend",), "primitives": ("taskbased", "taskbased_learner", "start")},
+    "taskbased": Stage(LEARN, {"physics": ("backend",),
+                               "primitives": ("taskbased", "taskbased_learner", "start", "chained_budget")},
                        "cli:_learn", ("model",)),
     # rrt: every key but the Fig. 8 examples (adding an example must not rerun every evaluation)
     "evaluate": Stage(("seed", "module", "cpg", "scene"), {"primitives": ("virtual_goal",), "rrt": None,
@@ -375,12 +376,13 @@ def runtime(stage: str, config: dict, modules: int, threads: int, attempt: int) 
     paper study (docs/timings.md: 27-28 s to learn, 10-19 s to evaluate a Lizard set on 2
     threads) scaled by the budget, the robot's size and the threads, five times over, plus
     the job's start; each retry asks for as much again. Chained learning (primitives.start)
-    runs up to CHAINED times the rollouts of an iteration."""
+    runs up to CHAINED times the rollouts of an iteration, and as many iterations only when
+    its budget is `iterations`."""
     tau = config["cpg"]["tau"] / 2.0
     size = modules / 14 * 2 / max(threads, 1)
     if stage in ("predefined", "adapted", "taskbased"):
         seconds = 30 * config["pso"]["particles"] * config["pso"]["iterations"] / 2000 * tau * size
-        if config["primitives"].get("start") == "chained":
+        if config["primitives"].get("start") == "chained" and config["primitives"].get("chained_budget") == "iterations":
             seconds *= CHAINED[stage]
     elif stage == "evaluate":
         k = config["rrt"]["k_extended"] or 2 * config["rrt"]["k_max"]

@@ -1,0 +1,59 @@
+"""One row per primitives file in a work dir's store: how its learning went (robot, stage, failure
+set, rest or chained, PSO iterations, the first with every swarm's best feasible, the share of the
+first iteration's rollouts that was infeasible, simulations spent, feasible primitives from rest,
+the paper's and the chained cost). For a record of a learning variant whose study was stopped, e.g. chained
+learning's first rule (docs/scenarios/chains/strict_learning.csv, issue 35).
+
+  .venv/bin/python scripts/learning_table.py /work/chains --out docs/scenarios/chains/strict_learning.csv
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+
+def row(path: Path) -> dict:
+    learned = json.loads(path.read_text())
+    primitives = learned["primitives"]
+    costs = [p["cost"] for p in primitives]
+    chained = [p.get("chained_cost") for p in primitives]
+    finite = lambda values: [v for v in values if v is not None and np.isfinite(v)]  # noqa: E731
+    return {"key": path.relative_to(path.parents[3 if learned["kind"] == "predefined" else 4]).parts[0],
+            "robot": path.parts[-2] if learned["kind"] == "predefined" else path.parts[-3],
+            "kind": learned["kind"], "failure": learned["failure"], "start": learned.get("start", "rest"),
+            "iterations": len(learned["history"][0]), "simulations": learned["simulations"],
+            # the first iteration at which every swarm's best was feasible (a null best: infeasible)
+            "first_feasible": next((i + 1 for i, bests in enumerate(zip(*learned["history"]))
+                                    if all(b is not None for b in bests)), None),
+            "infeasible_first": learned["infeasible"][0] if learned.get("infeasible") else None,
+            "feasible": sum(bool(p["feasible"]) for p in primitives), "primitives": len(primitives),
+            "mean_cost": np.mean(finite(costs)) if finite(costs) else None,
+            "mean_chained_cost": np.mean(finite(chained)) if finite(chained) else None,
+            "hull_area": learned.get("hull_area")}
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("workdir", type=Path)
+    p.add_argument("--out", type=Path, required=True)
+    args = p.parse_args(argv)
+    files = sorted((args.workdir / "results" / "store").glob("*/primitives/*/predefined.json"))
+    files += sorted((args.workdir / "results" / "store").glob("*/primitives/*/*/*.json"))
+    files = [f for f in files if f.parent.name != "executed" and f.parts[-3] != "executed"]
+    if not files:
+        print(f"learning_table: no primitives under {args.workdir / 'results/store'}", file=sys.stderr)
+        return 1
+    table = pd.DataFrame([row(f) for f in files]).sort_values(["start", "kind", "robot", "failure"])
+    table.to_csv(args.out, index=False, float_format="%.4g")
+    print(f"{args.out}: {len(table)} primitives files")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
