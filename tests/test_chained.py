@@ -15,16 +15,18 @@ from modexp.simulation import FEASIBLE, STATE, TURNED_OVER, Outcome, body_rotati
 
 
 class Toy(Learner):
-    """A robot of pivot alone on a plane: x = (dx, flips) moves it dx forward along its heading
-    and, where `flips`, turns it over unless it starts from the rest pose; flips above 1 turn
-    it over from anywhere."""
+    """A robot of pivot alone on a plane: x = (dx, flips[, dy]) moves it dx forward along its
+    heading (and dy to the left) and, where `flips`, turns it over unless it starts from the
+    rest pose; flips above 1 turn it over from anywhere."""
 
     def simulate(self, x, failure, states=None, steps=None):
         x = np.atleast_2d(x)
         states = np.array(np.broadcast_to(self.start if states is None else states, (len(x), self.start.size)))
         end = states.copy()
         end[:, 1] += x[:, 0] * self.size
-        moved = np.abs(states[:, 1] - self.start[1]) > 1e-9
+        if x.shape[1] > 2:
+            end[:, 2] += x[:, 2] * self.size
+        moved = np.abs(states[:, 1:3] - self.start[1:3]).max(axis=1) > 1e-9
         reason = np.where(((x[:, 1] > 0) & moved) | (x[:, 1] > 1), TURNED_OVER, FEASIBLE)
         path = np.stack([states, end], axis=1)
         return Outcome(end_state=end, pivot=path[:, :, 1:4], heading=np.zeros(len(x)), joints=np.zeros((len(x), 2, 0)),
@@ -54,6 +56,22 @@ def test_a_primitive_that_turns_the_robot_over_when_run_twice_scores_worse_chain
     assert in_set[0] == pytest.approx(3.0 / 3, abs=0.1) and in_set[1] == pytest.approx(2.0, abs=0.1)
     x[0, 1] = 2.0  # A turns over from rest too: its own run from rest scores the paper's worst
     assert chained([(0, [0]), (1, [1])])[0][0] == -np.inf
+
+
+def test_the_chained_hull_counts_an_infeasible_member_as_no_move_from_its_start():
+    learner = toy()
+    x = np.array([[2.0, 0.0, 0.0], [0.0, 0.0, 2.0], [-2.0, 0.0, -2.0]])  # end points from any start: hull 6
+
+    def chained(candidates, whole=False):
+        return lockstep.run(learner, [_chained_scores(learner, Failure(), x, candidates, None, whole)])[0][0]
+
+    members = [0, 1, 2]
+    assert chained([(k, members) for k in members]) == pytest.approx([6.0] * 3)
+    x[2, 1] = 1.0  # the third turns over from every start but rest: there its end is the start's pivot, hull 2
+    assert chained([(0, members)]) == pytest.approx([(6.0 + 2.0 + 2.0 + 2.0) / 4])
+    x[2, 1], x[1, 1] = 0.0, 2.0  # the second turns over from rest too: no start of its own, no move from rest
+    assert chained([(k, members) for k in members]) == pytest.approx([2.0, -np.inf, 2.0])
+    assert chained([(0, members)], whole=True) == [-np.inf]  # a single swarm's particle is the whole set
 
 
 @pytest.mark.parametrize("kind, method", [("predefined", None), ("taskbased", "cooperative"), ("taskbased", "single")])
@@ -92,8 +110,12 @@ def test_chained_learning_stays_within_the_paper_s_simulations(quadropod, smoke_
     learn = learn_predefined if kind == "predefined" else learn_taskbased
     result = learn(learner, Failure(), seed_for(1, "quadropod", "none", kind))
     budget, most = 4 * 10 * 30 + 4, {"predefined": (4 + 40) * 5, "taskbased": 40 * 8 + 4 + 16}[kind]
-    assert 1 < result["iterations"] < 30 and len(result["infeasible"]) == result["iterations"]
-    assert budget - most - 20 < result["simulations"] <= budget  # stopped where one more might not have fit
+    assert len(result["infeasible"]) == result["iterations"] and result["simulations"] <= budget
+    # each iteration costs at most `most`, so the check lets at least this many run, and fewer than all
+    assert (budget - 4 - 16) // most <= result["iterations"] < 30
+    if kind == "taskbased":  # the result is one set: a primitive infeasible from rest leaves its chained hull the worst
+        feasible = all(p["feasible"] for p in result["primitives"])
+        assert np.isfinite(result["chained_hull"]) == feasible == np.isfinite(result["hull_area"])
 
 
 def tipped(model: mujoco.MjModel, angle: float) -> np.ndarray:

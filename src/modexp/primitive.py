@@ -391,7 +391,9 @@ def _chained_job(learner: Learner, failure: Failure, kind: str, names, swarms, d
                  " ".join(f"{-s.best_cost:.3f}" for s in swarms))
     best = swarms[0].best.reshape(P, m4) if single else np.array([s.best for s in swarms])
     candidates = [(k, list(range(P))) for k in range(P)]
-    chained_cost, outcome, sims, _ = yield from _chained_scores(learner, failure, best, candidates, directions, single)
+    # the task-based result is one set: a primitive infeasible from rest leaves it the worst, as its paper hull
+    chained_cost, outcome, sims, _ = yield from _chained_scores(learner, failure, best, candidates, directions,
+                                                                single or directions is None)
     paper = (predefined_costs(learner, names, outcome) if directions is not None
              else np.full(P, _hull_cost(learner, outcome, 1)[0]))
     primitives = learner.describe(names, best, outcome, paper)
