@@ -16,6 +16,6 @@ py="$src/.venv/bin/python"
 # a lock left by a run that died on this host is released; a live run's lock stops this one
 "$py" "$src/scripts/unlock_if_idle.py" 2>>logs/resumes.txt
 "$snake" -s "$src/Snakefile" "$@" -n --quiet rules > "logs/plan$n.txt" 2>&1 || true
-echo "$(date -u +%FT%TZ) run$n commit $(git -C "$src" rev-parse --short HEAD) planned: $(grep -E '^total' "logs/plan$n.txt" | awk '{print $2}') jobs${*:+ args: $*}" >> logs/resumes.txt
+echo "$(date -u +%FT%TZ) run$n commit $(git -C "$src" rev-parse --short HEAD) planned: $(grep -m1 -E '^total' "logs/plan$n.txt" | awk '{print $2}') jobs${*:+ args: $*}" >> logs/resumes.txt
 exec nice -n "${NICE:-10}" "$py" "$src/scripts/unlock_if_idle.py" --run \
     "$snake" -s "$src/Snakefile" --cores 2 --rerun-incomplete "$@" > "logs/run$n.log" 2>&1

@@ -3,7 +3,8 @@
 Reads the Snakemake benchmark files under WORKDIR/results in either layout (the store's
 `results/store/{key}/benchmarks/...` or the older `results/benchmarks/...`: a file is known by
 its path after `benchmarks/`), the Snakemake logs `WORKDIR/logs/run*.log` (one per start or
-resume), `logs/resumes.txt` (a line per start: time and commit) and the dry runs' job stats
+resume), `logs/resumes.txt` (scripts/long_run.sh's line per start: time, commit, the Snakemake
+args it added) and the dry runs' job stats
 `logs/plan*.txt`. Writes a Markdown report (wall and CPU time per stage and robot against the
 estimate, peak memory, results/ on disk, progress, failed jobs with their cause, resumes and
 what they recomputed) and, beside it, a CSV of the per-stage table. It works on an unfinished
@@ -206,11 +207,15 @@ def numbered(workdir: Path, pattern: str) -> dict[int, Path]:
 def resumes(workdir: Path, logs: dict[int, dict]) -> pd.DataFrame:
     """Each start (resumes.txt), its plan (what it had to compute) and what its run did: jobs
     finished, failed and rerun as incomplete."""
-    starts = {}
+    starts, last = {}, None
     text = workdir / "logs" / "resumes.txt"
+    # scripts/long_run.sh's lines: "{time} run{n} commit {commit} planned: {jobs} jobs[ args: {args}]"
     for line in text.read_text().splitlines() if text.is_file() else []:
-        if m := re.match(r"resume (\d+) at (\S+) from (\S+)", line):
-            starts[int(m.group(1))] = {"at": m.group(2), "commit": m.group(3)}
+        if m := re.match(r"(\S+) run(\d+) commit (\S+) planned:", line):
+            last = int(m.group(2))
+            starts[last] = {"at": m.group(1), "commit": m.group(3)}
+        if (m := re.search(r"jobs args: (.*)$", line)) and last is not None:
+            starts[last]["args"] = m.group(1)
     plans = numbered(workdir, "plan{n}.txt")
     rows = []
     for n in sorted(set(starts) | set(plans) | set(logs)):
@@ -218,12 +223,13 @@ def resumes(workdir: Path, logs: dict[int, dict]) -> pd.DataFrame:
         log = logs.get(n, {})
         done, of = log.get("progress", (None, None))
         rows.append({"start": n, "at": starts.get(n, {}).get("at"), "commit": starts.get(n, {}).get("commit"),
+                     "args": starts.get(n, {}).get("args", ""),
                      "planned": plan.get("total", of),
                      "plan per rule": ", ".join(f"{r} {c}" for r, c in sorted(plan.items()) if r != "total"),
                      "done": done, "finished": log.get("finished"), "failed": len(log.get("errors", [])),
                      "rerun incomplete": "; ".join(f"{i['rule']} {i['what']}".strip() for i in log.get("incomplete", [])),
                      "first log time": log.get("start"), "last log time": log.get("end")})
-    return pd.DataFrame(rows, columns=["start", "at", "commit", "planned", "plan per rule", "done", "finished",
+    return pd.DataFrame(rows, columns=["start", "at", "commit", "args", "planned", "plan per rule", "done", "finished",
                                        "failed", "rerun incomplete", "first log time", "last log time"])
 
 

@@ -84,8 +84,9 @@ def fake_workdir(tmp_path: Path) -> Path:
           "  File x, line 1\nValueError: set 0-2 has no free module\n")
     write(work / "logs/run1.log", RUN1)
     write(work / "logs/run2.log", RUN2)
-    write(work / "logs/resumes.txt", "resume 1 at 2026-12-16T20:01:02Z from aaaa111\n"
-          "resume 2 at 2026-12-17T08:00:00Z from bbbb222\n")
+    write(work / "logs/resumes.txt", "2026-12-16T20:01:02Z run1 commit aaaa111 planned: 10 jobs\n"
+          "unlock_if_idle: removed the stale Snakemake lock\n"
+          "2026-12-17T08:00:00Z run2 commit bbbb222 planned: 5 jobs args: --set-threads evaluate=1\n")
     write(work / "logs/plan1.txt", "fresh start; dry run before resume 1 planned 10 jobs (total), "
           "4 adapted, 6 evaluate\n")
     write(work / "logs/plan2.txt", PLAN2)
@@ -128,7 +129,7 @@ def test_cost_table_from_both_layouts(tmp_path):
     assert failed[0].endswith("File x, line 1 / ValueError: set 0-2 has no free module |")
     # the resume: its plan per rule and the incomplete job Snakemake reran
     resume = next(line for line in md.splitlines() if line.startswith("| 2 | 2026-12-17T08:00:00Z"))
-    assert "| bbbb222 | 5 | adapted 2, evaluate 3 | 3 | 1 | 0 |" in resume
+    assert "| bbbb222 | --set-threads evaluate=1 | 5 | adapted 2, evaluate 3 | 3 | 1 | 0 |" in resume
     assert "evaluate root=results/, robot=lizard, strategy=r, broken=0-1" in resume
 
 
