@@ -1,0 +1,54 @@
+"""scripts/learning_table.py on a fake store: a row per primitives file (not the executed ones),
+the first iteration with every swarm's best feasible, and one clear error on an empty store."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[1]
+SCRIPT = ROOT / "scripts" / "learning_table.py"
+
+
+def primitive(cost, feasible=True, chained=None):
+    return {"cost": cost, "feasible": feasible, **({} if chained is None else {"chained_cost": chained})}
+
+
+def store(tmp_path: Path) -> Path:
+    files = {
+        "aaaa/primitives/rand01/predefined.json": {"kind": "predefined", "failure": "none", "simulations": 8004,
+                                                    "history": [[1.0, 2.0]] * 4, "infeasible": [0.5, 0.25],
+                                                    "primitives": [primitive(2.0)] * 4},
+        "bbbb/primitives/rand01/taskbased/none.json": {
+            "kind": "taskbased", "failure": "none", "start": "chained", "simulations": 1012, "hull_area": None,
+            "history": [[None, None, 3.0], [None, 1.0, 2.0]], "infeasible": [0.9, 0.8, 0.7],
+            "primitives": [primitive(None, False, None), primitive(None, True, None)]},
+        "bbbb/primitives/rand01/executed/r/none.json": {"kind": "executed"},  # not a learning's file
+    }
+    for name, content in files.items():
+        path = tmp_path / "work/results/store" / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(content))
+    return tmp_path / "work"
+
+
+def test_a_row_per_learning_with_its_first_feasible_iteration(tmp_path):
+    out = tmp_path / "table.csv"
+    run = subprocess.run([sys.executable, str(SCRIPT), str(store(tmp_path)), "--out", str(out)],
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    table = pd.read_csv(out).set_index("kind")
+    assert list(table.index) == ["taskbased", "predefined"]  # by start: chained, then rest
+    assert table.loc["predefined", ["key", "robot", "start", "iterations", "first_feasible"]].tolist() == \
+        ["aaaa", "rand01", "rest", 2, 1]
+    chained = table.loc["taskbased"]
+    assert chained.first_feasible == 3 and chained.infeasible_first == 0.9 and chained.feasible == 1
+    assert chained.iterations == 3 and chained.simulations == 1012 and pd.isna(chained.mean_cost)
+
+
+def test_an_empty_store_is_one_clear_error(tmp_path):
+    run = subprocess.run([sys.executable, str(SCRIPT), str(tmp_path), "--out", str(tmp_path / "t.csv")],
+                         capture_output=True, text=True)
+    assert run.returncode == 1 and "no primitives under" in run.stderr and not (tmp_path / "t.csv").exists()
