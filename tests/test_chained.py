@@ -213,3 +213,32 @@ def test_fig13_checks_a_plan_s_rest_with_the_planner_s_test(quadropod, monkeypat
     rrt.pop("turned_over")
     rest_of_plan(quadropod, [step], Failure(), quadropod.start, np.array([100.0, 0.0]), rrt)
     assert tests == ["pivot"]
+
+
+@pytest.mark.parametrize("kind", ["predefined", "taskbased"])
+def test_each_swarm_s_best_is_rescored_in_the_iteration_s_context(quadropod, smoke_config, monkeypatch, kind):
+    """One swarm per primitive: a chained cost changes with the other swarms' bests, so every
+    iteration each best takes its score in the new context (the context's own rows)."""
+    from modexp import primitive
+    from modexp.pso import PSO
+
+    config = copy.deepcopy(smoke_config)
+    config["primitives"].update(start="chained", chained_budget="iterations")
+    config["pso"].update(particles=3, iterations=3)
+    learner = copy.copy(quadropod)
+    learner.settings = json.loads(study.stage_settings(config, kind))
+    scored, rescored = [], []
+    original, rescore = primitive._chained_scores, PSO.rescore
+
+    def spy(*args, **kwargs):
+        result = yield from original(*args, **kwargs)
+        scored.append(result[0])
+        return result
+
+    monkeypatch.setattr(primitive, "_chained_scores", spy)
+    monkeypatch.setattr(PSO, "rescore", lambda self, pbest, best: rescored.append(best) or rescore(self, pbest, best))
+    (learn_predefined if kind == "predefined" else learn_taskbased)(learner, Failure(), seed_for(1, "quadropod", "none", kind))
+    P, n = 4, 3
+    assert len(scored) == 3 + 1 and len(rescored) == 3 * P  # three iterations, then the result
+    for t, scores in enumerate(scored[:3]):
+        assert rescored[t * P:(t + 1) * P] == pytest.approx(list(-scores[P * n:P * n + P]))
