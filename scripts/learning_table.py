@@ -44,8 +44,7 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, required=True)
     args = p.parse_args(argv)
     files = sorted((args.workdir / "results" / "store").glob("*/primitives/*/predefined.json"))
-    files += sorted((args.workdir / "results" / "store").glob("*/primitives/*/*/*.json"))
-    files = [f for f in files if f.parent.name != "executed" and f.parts[-3] != "executed"]
+    files += sorted((args.workdir / "results" / "store").glob("*/primitives/*/*/*.json"))  # adapted, taskbased
     if not files:
         print(f"learning_table: no primitives under {args.workdir / 'results/store'}", file=sys.stderr)
         return 1
