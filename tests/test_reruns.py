@@ -45,6 +45,17 @@ def test_a_fig8_example_more_reruns_no_evaluation_and_no_fig13(smoke_study, tmp_
     assert jobs.get("fig08", 0) >= 1 and not (LEARNING | {"evaluate", "execute", "fig13_runs"}) & set(jobs), jobs
 
 
+def test_fig12s_budget_reruns_fig12_and_no_fig13(smoke_study, tmp_path):
+    """Fig. 13 reads only the reality gap's spreads: Fig. 12's trials are not its input."""
+    overlay = tmp_path / "trials.yaml"
+    overlay.write_text("reality: {trials: 6}\n")
+    jobs = planned(snakemake(smoke_study, "-n", overlays=[overlay]))
+    assert jobs.get("realitygap") == 1 and "fig13_runs" not in jobs, jobs
+    overlay.write_text("reality: {perturbation: {friction: 0.3}}\n")
+    jobs = planned(snakemake(smoke_study, "-n", overlays=[overlay]))
+    assert jobs.get("realitygap") == 1 and jobs.get("fig13_runs") == 1, jobs
+
+
 @pytest.mark.parametrize("module", ["cli", "figures"])
 def test_an_unused_function_in_the_cli_or_the_figures_reruns_no_learning_or_evaluation(smoke_study, tmp_path, module):
     copy = checkout_copy(tmp_path)

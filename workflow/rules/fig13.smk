@@ -6,8 +6,9 @@ try:
     FIG13_CASES = study.fig13_cases(config)
 except ConfigError as err:
     raise WorkflowError(f"config: {err}")
-# rrt: every key but the Fig. 8 examples (study.NOT_READ): adding an example reruns no Fig. 13
-FIG13_SETTINGS = ("seed", "module", "physics", "cpg", "primitives", "scene", "reality", "fig13")
+# rrt: every key but the Fig. 8 examples (study.NOT_READ): adding an example reruns no Fig. 13;
+# reality: only its spreads (the physical robots), so Fig. 12's budget or tau reruns no Fig. 13
+FIG13_SETTINGS = ("seed", "module", "physics", "cpg", "primitives", "scene", "fig13")
 
 
 # Per case (fig13.cases, the task last) the model it plans in, the scene's (the open floor's for
@@ -29,7 +30,7 @@ rule fig13_runs:
         paths="results/tables/fig13_paths.json",
         planning="results/benchmarks/fig13_planning.csv",
     params:
-        settings=lambda wildcards: settings(*FIG13_SETTINGS, rrt=None),
+        settings=lambda wildcards: settings(*FIG13_SETTINGS, rrt=None, reality=["perturbation"]),
         code=code_hash("cli:cmd_fig13", package=PACKAGE),
         software=SOFTWARE,
     threads: config["threads"]
