@@ -8,7 +8,8 @@ args it added) and the dry runs' job stats
 `logs/plan*.txt`. Writes a Markdown report (wall and CPU time per stage and robot against the
 estimate, peak memory, results/ on disk, progress, failed jobs with their cause, resumes and
 what they recomputed) and, beside it, a CSV of the per-stage table. It works on an unfinished
-run: the progress row says how far it is.
+run: the progress row says how far it is, the still-to-do row what is left and its hours at the
+mean wall of the jobs done so far.
 
   .venv/bin/python scripts/study_cost.py /work/full --out docs/full/cost.md
 """
@@ -44,7 +45,7 @@ ERROR_START = re.compile(r"^Error in rule (\S+):$")
 FIELD = re.compile(r"^    (\w[\w ]*): (.*)$")
 WHEN = re.compile(r"^\[(\w{3} \w{3} +\d+ \d\d:\d\d:\d\d \d{4})\]$")
 PROGRESS = re.compile(r"^(\d+) of (\d+) steps \(")
-FINISHED = re.compile(r"^Finished job(?:id:)? (\d+)")
+FINISHED = re.compile(r"^Finished job(?:id:)? (\d+)(?:.*\(Rule: (\S+)\))?")
 CAUSE_LINES = 3  # last lines of a failed job's log quoted as its cause
 
 
@@ -133,7 +134,7 @@ def parse_log(path: Path) -> dict:
     """A Snakemake log's "Error in rule" blocks (with the wildcards of the job's own block), the
     jobs rerun for incomplete output, the jobs finished, its last progress line and its first
     and last time."""
-    jobs, errors, incomplete, finished, times = [], [], [], 0, []
+    jobs, errors, incomplete, finished, times, by_rule = [], [], [], 0, [], {}
     progress, block, listing = (None, None), None, False
     for line in path.read_text(errors="replace").splitlines():
         m = FIELD.match(line)
@@ -156,15 +157,17 @@ def parse_log(path: Path) -> dict:
             times.append(dt.datetime.strptime(m.group(1), "%a %b %d %H:%M:%S %Y"))
         elif m := PROGRESS.match(line):
             progress = (int(m.group(1)), int(m.group(2)))
-        elif FINISHED.match(line):
+        elif m := FINISHED.match(line):
             finished += 1
+            if m.group(2):
+                by_rule[m.group(2)] = by_rule.get(m.group(2), 0) + 1
     incomplete += [{"rule": b["rule"], "what": b.get("wildcards") or b.get("output", "")}
                    for b in jobs if "Incomplete output files" in b.get("reason", "")]
     by_id = {b.get("jobid"): b for b in jobs}
     unique = {}
     for e in errors:  # Snakemake repeats an error at the end of the log
         unique.setdefault((e["rule"], e.get("jobid")), {**by_id.get(e.get("jobid"), {}), **e})
-    return {"errors": list(unique.values()), "incomplete": incomplete, "finished": finished,
+    return {"errors": list(unique.values()), "incomplete": incomplete, "finished": finished, "by_rule": by_rule,
             "progress": progress, "start": min(times, default=None), "end": max(times, default=None)}
 
 
@@ -253,6 +256,28 @@ def progress(starts: pd.DataFrame) -> tuple[int | None, int | None]:
     return max(int(first["planned"]) - (int(last["planned"]) - done), 0), int(first["planned"])
 
 
+def to_do(plans: dict[int, Path], logs: dict[int, dict], jobs: pd.DataFrame) -> str | None:
+    """What the last start still has to do per rule (its plan less the jobs its run finished),
+    projected at each rule's mean wall per job so far: an ETA for an unfinished run, at the
+    load it ran under. None where the log does not name the finished jobs' rules."""
+    if not plans:
+        return None
+    n = max(plans)
+    plan, log = parse_plan(plans[n]), logs.get(n, {})
+    if log.get("finished") and not log.get("by_rule"):
+        return None
+    left = {r: c - log.get("by_rule", {}).get(r, 0) for r, c in plan.items() if r != "total"}
+    left = {r: c for r, c in sorted(left.items()) if c > 0}
+    if not left:
+        return "nothing"
+    mean = jobs.groupby("rule")["s"].mean()
+    known = {r: c * mean[r] for r, c in left.items() if r in mean.index and pd.notna(mean[r])}
+    unknown = sum(c for r, c in left.items() if r not in known)
+    text = ", ".join(f"{r} {c}" + (f" ({known[r] / 3600:.1f} h)" if r in known else "") for r, c in left.items())
+    return (f"{sum(left.values())} jobs: {text}; {sum(known.values()) / 3600:.1f} h at the measured rules' mean wall"
+            + (f", not counting the {unknown} jobs of rules with none measured yet" if unknown else ""))
+
+
 def markdown(frame: pd.DataFrame) -> str:
     """A frame as a Markdown table (pandas' to_markdown needs tabulate, which the project lacks)."""
     def cell(x) -> str:
@@ -292,6 +317,7 @@ def report(workdir: Path) -> tuple[str, pd.DataFrame]:
         ("jobs done of planned", f"{done} of {planned}" if planned else "unknown (no plan file)"),
         ("jobs with a benchmark file", len(jobs)),
         ("of the first start's plan, per rule", per_rule or "no plan per rule"),
+        ("still to do, projected", to_do(plans, logs, jobs) or "unknown (the log names no finished job's rule)"),
         ("wall time, all jobs", f"{total['wall_h'].iloc[0]:.2f} h" if len(total) else "0 h"),
         ("wall time, the estimated stages", (f"{estimated['wall_h'].iloc[0]:.2f} h against {ESTIMATE_H} h estimated "
                                              f"({estimated['wall_h'].iloc[0] / ESTIMATE_H:.0%}; {ESTIMATE_SOURCE})")

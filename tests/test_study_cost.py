@@ -119,6 +119,9 @@ def test_cost_table_from_both_layouts(tmp_path):
     assert "| jobs done of planned | 8 of 10 |" in md  # 10 planned, the resume had 5 to do and did 3
     assert "1.50 h against 16.1 h estimated" in md
     assert "adapted 0 of 4, evaluate 1 of 6" in md
+    # the resume's plan less the evaluate its log finished, at the measured evaluate's wall (1,800 s)
+    assert ("| still to do, projected | 4 jobs: adapted 2, evaluate 2 (1.0 h); 1.0 h at the measured rules' mean"
+            " wall, not counting the 2 jobs of rules with none measured yet |") in md
     files = [p for p in (work / "results").rglob("*") if p.is_file() and not p.is_symlink()]
     size = sum(p.stat().st_size for p in files) + len(str(work / "results/store/k1/benchmarks/evaluate/lizard/r/0-1.tsv"))
     assert f"| results/ on disk | {size / 1e6:.1f} MB ({size:,} bytes) |" in md
