@@ -40,6 +40,8 @@ TAILS = [re.compile(p) for p in (
     r"(?P<rule>[^/]+)/(?P<robot>[^/]+)",
     r"(?P<rule>[^/]+)",
 )]
+# A benchmark file's stage -> the Snakemake rule of its job, where the file is not named after it
+JOB_RULE = {"fig13": "fig13_runs", "render plans": "render_plan", "render fig11": "render_fig11"}
 JOB_START = re.compile(r"^(?:local)?rule (\S+):$")
 ERROR_START = re.compile(r"^Error in rule (\S+):$")
 FIELD = re.compile(r"^    (\w[\w ]*): (.*)$")
@@ -258,19 +260,23 @@ def progress(starts: pd.DataFrame) -> tuple[int | None, int | None]:
 
 def to_do(plans: dict[int, Path], logs: dict[int, dict], jobs: pd.DataFrame) -> str | None:
     """What the last start still has to do per rule (its plan less the jobs its run finished),
-    projected at each rule's mean wall per job so far: an ETA for an unfinished run, at the
-    load it ran under. None where the log does not name the finished jobs' rules."""
-    if not plans:
+    projected at each rule's mean wall per job so far (over every benchmark file of the rule:
+    all robots, strategies and starts): an ETA for an unfinished run, at the load it ran under.
+    None where it cannot be known: the last start has no plan, its dry run failed, or its log
+    does not name the finished jobs' rules."""
+    n = max(set(plans) | set(logs), default=None)
+    if n is None or n not in plans:
         return None
-    n = max(plans)
     plan, log = parse_plan(plans[n]), logs.get(n, {})
+    if "total" not in plan:
+        return "nothing" if "Nothing to be done" in plans[n].read_text() else None
     if log.get("finished") and not log.get("by_rule"):
         return None
     left = {r: c - log.get("by_rule", {}).get(r, 0) for r, c in plan.items() if r != "total"}
     left = {r: c for r, c in sorted(left.items()) if c > 0}
     if not left:
         return "nothing"
-    mean = jobs.groupby("rule")["s"].mean()
+    mean = jobs.assign(job=jobs["stage"].map(JOB_RULE).fillna(jobs["rule"])).groupby("job")["s"].mean()
     known = {r: c * mean[r] for r, c in left.items() if r in mean.index and pd.notna(mean[r])}
     unknown = sum(c for r, c in left.items() if r not in known)
     text = ", ".join(f"{r} {c}" + (f" ({known[r] / 3600:.1f} h)" if r in known else "") for r, c in left.items())
@@ -317,7 +323,7 @@ def report(workdir: Path) -> tuple[str, pd.DataFrame]:
         ("jobs done of planned", f"{done} of {planned}" if planned else "unknown (no plan file)"),
         ("jobs with a benchmark file", len(jobs)),
         ("of the first start's plan, per rule", per_rule or "no plan per rule"),
-        ("still to do, projected", to_do(plans, logs, jobs) or "unknown (the log names no finished job's rule)"),
+        ("still to do, projected", to_do(plans, logs, jobs) or "unknown (the last start has no plan of jobs, or its log names no finished job's rule)"),
         ("wall time, all jobs", f"{total['wall_h'].iloc[0]:.2f} h" if len(total) else "0 h"),
         ("wall time, the estimated stages", (f"{estimated['wall_h'].iloc[0]:.2f} h against {ESTIMATE_H} h estimated "
                                              f"({estimated['wall_h'].iloc[0] / ESTIMATE_H:.0%}; {ESTIMATE_SOURCE})")

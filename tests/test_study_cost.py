@@ -155,3 +155,24 @@ def test_no_results_is_one_clear_error(tmp_path):
     assert done.returncode != 0
     assert done.stderr.strip() == f"{tmp_path}: no results/ folder; not a study's work directory"
     assert not (tmp_path / "cost.md").exists()
+
+
+def test_still_to_do_knows_a_job_by_its_rule_and_a_failed_dry_run_from_a_finished_study(tmp_path):
+    sys.path.insert(0, str(SCRIPT.parent))
+    import study_cost
+
+    work = fake_workdir(tmp_path)
+    bench(work / "results/benchmarks/fig13.tsv", 3240, 500, 3000)  # fig13_runs' file
+    write(work / "logs/plan2.txt", PLAN2.replace("evaluate         3", "evaluate         3\nfig13_runs       1\nfig13            1"))
+    logs = {n: study_cost.parse_log(work / f"logs/run{n}.log") for n in (1, 2)}
+    plans = study_cost.numbered(work, "plan{n}.txt")
+    jobs = study_cost.benchmarks(work)
+    assert "fig13_runs 1 (0.9 h)" in study_cost.to_do(plans, logs, jobs)
+    assert "fig13 1," in study_cost.to_do(plans, logs, jobs)  # the figure's own job: none measured
+    write(work / "logs/plan3.txt", "LockException: Error: Directory cannot be locked.\n")  # a dry run that failed
+    assert study_cost.to_do(study_cost.numbered(work, "plan{n}.txt"), logs, jobs) is None
+    write(work / "logs/plan3.txt", "Building DAG of jobs...\nNothing to be done (all requested files are present and up to date).\n")
+    assert study_cost.to_do(study_cost.numbered(work, "plan{n}.txt"), logs, jobs) == "nothing"
+    write(work / "logs/run4.log", RUN2)  # a start without its plan: its leftovers are not known
+    logs[4] = study_cost.parse_log(work / "logs/run4.log")
+    assert study_cost.to_do(study_cost.numbered(work, "plan{n}.txt"), logs, jobs) is None

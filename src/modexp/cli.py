@@ -407,7 +407,7 @@ def parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_realitygap)
     p = sub.add_parser("fig13", help="Fig. 13: RRT-MP plans on the physical robots, open loop and with replanning")
     p.add_argument("--settings", required=True,
-                   help="JSON: seed, module, physics, cpg, primitives, rrt, scene, reality, fig13 sections")
+                   help="JSON: seed, module, physics, cpg, primitives, rrt, scene, fig13 sections and reality.perturbation")
     p.add_argument("--models", nargs="+", required=True,
                    help="per case (fig13.cases, then the task) its MJCF: the scene's, the open floor's for the task")
     p.add_argument("--primitives", nargs="+", required=True, help="per case the primitives JSON its strategy plans with")
