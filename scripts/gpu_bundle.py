@@ -11,7 +11,7 @@ writes it as one xz tarball cut into parts that fit a device call beside the tra
 SHA-256. warp-lang alone is 150 MB of wheel, so the parts travel in more than one device
 call (scripts/gpu_check.sh stage, then run).
 
-  python3 scripts/gpu_bundle.py [--out .gpu] [--python 3.12] [--part-mb N]
+  .venv/bin/python scripts/gpu_bundle.py [--out .gpu] [--python 3.12] [--part-mb N]
 """
 
 from __future__ import annotations
@@ -19,7 +19,6 @@ from __future__ import annotations
 import argparse
 import hashlib
 import lzma
-import re
 import shutil
 import subprocess
 import sys
@@ -27,7 +26,7 @@ import tarfile
 from pathlib import Path
 
 from packaging import tags
-from packaging.utils import parse_wheel_filename
+from packaging.utils import canonicalize_name, parse_wheel_filename
 
 ROOT = Path(__file__).resolve().parents[1]
 # glibc up to 2.35: the image (Python 3.12.3) has more, this machine (Debian 12) 2.36, so the bundle can be tried here
@@ -41,7 +40,7 @@ PRUNED = ("warp/bin/warp-clang.so", "warp/examples", "warp/tests", "dm_control/l
 
 def name(requirement: str) -> str:
     """A distribution's normalised name (PEP 503), as pip compares them."""
-    return re.sub(r"[-_.]+", "-", requirement.split("==")[0].strip()).lower()
+    return canonicalize_name(requirement.split("==")[0].strip())
 
 
 def missing(constraints: Path, image: Path) -> list[str]:
