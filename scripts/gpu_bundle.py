@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import hashlib
 import lzma
+import math
 import shutil
 import subprocess
 import sys
@@ -114,7 +115,7 @@ def main() -> int:
             raise SystemExit(f"{args.out}: holds {strange[:5]}, not a bundle of this script's; name another --out")
         shutil.rmtree(args.out)
     tree = sum(p.stat().st_size for p in map(ROOT.joinpath, tracked()) if p.is_file())
-    part_mb = args.part_mb or CALL_MIB - 2 - -(-tree // 2**20)
+    part_mb = args.part_mb or CALL_MIB - 2 - math.ceil(tree / 2**20)
     if part_mb * 2**20 + tree > CALL_MIB * 2**20:
         raise SystemExit(f"--part-mb {part_mb}: with the tracked tree's {tree / 2**20:.1f} MiB a call would carry more than {CALL_MIB} MiB")
     site = args.out / "site"
