@@ -4,7 +4,8 @@
 #   make study CONFIG="config/quick.yaml my.yaml"   overlays, checked first (file and line named)
 #   make study CORES=4                              limit the cores (default: every core)
 #   make test EXTRAS=warp                           with optional dependencies (pyproject.toml), e.g. MuJoCo Warp
-#   make docs                                       regenerate docs/configuration.md from the schema
+#   make docs                                       regenerate docs/configuration.md from the schema and the
+#                                                   findings tables docs/*.md holds (python -m modexp.blocks)
 #   make clean                                      delete results/ and .snakemake: names them (files, size)
 #                                                   and asks; without a terminal (CI, scripts) it deletes
 #                                                   only with FORCE=1, and otherwise refuses
@@ -50,8 +51,9 @@ smoke: study            ## every stage on a tiny budget, a few minutes
 test: install           ## the test suite
 	$(BIN)/python -m pytest -q
 
-docs: install           ## docs/configuration.md, generated from the config schema's descriptions
+docs: install           ## docs/configuration.md from the config schema; the findings tables docs/*.md holds
 	$(BIN)/python -m modexp.reference
+	$(BIN)/python -m modexp.blocks
 
 clean:                  ## results/ and .snakemake (a finished study: asks first, FORCE=1 without a terminal)
 	@found=""; for d in results .snakemake; do [ -e "$$d" ] && found="$$found $$d"; done; \

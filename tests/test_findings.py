@@ -1,27 +1,22 @@
 import importlib
 import math
-import re
 import shutil
 import subprocess
 import sys
 
 import pytest
 
-from modexp import findings
+from modexp import blocks, findings
 from modexp.findings import BARS, CALIBRATION, NO, NOT_SHOWN, YES, Evidence, judge
 
 from conftest import ROOT
 
 EVIDENCE = ROOT / "docs/evidence"
 NAN = math.nan
-# A table docs/ holds as a command printed it, between markers that name the command (run from the checkout).
-BLOCK = re.compile(r"<!-- begin: python -m (modexp\.(?:findings|chains)) ([^>]*?) -->\n(.*?)<!-- end: python -m \1 \2 -->",
-                   re.S)
 
 
 def committed() -> list[tuple[str, str, str]]:
-    """Every (module, arguments, table) docs/*.md holds between a command's markers."""
-    return [block for page in sorted((ROOT / "docs").glob("*.md")) for block in BLOCK.findall(page.read_text())]
+    return blocks.committed(ROOT)
 
 
 def evidence_study():
@@ -36,7 +31,7 @@ def test_the_evidence_study_s_findings_are_committed():
 def test_a_committed_table_is_what_its_command_prints(module, args, table, capsys, monkeypatch):
     monkeypatch.chdir(ROOT)
     assert importlib.import_module(module).main(args.split()) == 0
-    assert table == capsys.readouterr().out, f"stale: paste python -m {module} {args} between its markers"
+    assert table == capsys.readouterr().out, f"stale: run python -m modexp.blocks (make docs) for python -m {module} {args}"
 
 
 def test_an_interval_wholly_on_the_claims_side_is_yes_and_wholly_against_it_no():
