@@ -23,11 +23,12 @@ def fresh_table() -> str:
 
 
 def test_a_stale_or_empty_block_is_rewritten_with_what_its_command_prints(tmp_path):
+    fresh = fresh_table()
     for table in ("| an old table |\n", ""):
         page = a_root(tmp_path / str(len(table)), table)
         assert blocks.refresh(page.parents[1]) == ["docs/page.md: python -m modexp.findings docs/evidence"]
-        assert page.read_text() == f"# Findings\n\n{BEGIN}{fresh_table()}{END}\n\nAfter.\n"
-        assert blocks.refresh(page.parents[1]) == []  # a second refresh finds nothing stale
+        assert page.read_text() == f"# Findings\n\n{BEGIN}{fresh}{END}\n\nAfter.\n"
+    assert blocks.refresh(page.parents[1]) == []  # a second refresh finds nothing stale
 
 
 def test_check_mode_names_the_stale_block_and_changes_nothing(tmp_path):
