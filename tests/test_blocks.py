@@ -47,7 +47,3 @@ def test_a_failing_command_is_one_error_and_leaves_the_page_as_it_was(tmp_path):
     assert run.returncode != 0 and run.stderr.startswith("modexp.blocks: python -m modexp.findings docs/evidence: ")
     assert len(run.stderr.strip().splitlines()) == 1 and page.read_text() == before
 
-
-def test_the_committed_blocks_are_found():
-    found = {(module, args) for module, args, _ in blocks.committed(ROOT)}
-    assert ("modexp.findings", "docs/evidence") in found

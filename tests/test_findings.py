@@ -15,19 +15,15 @@ EVIDENCE = ROOT / "docs/evidence"
 NAN = math.nan
 
 
-def committed() -> list[tuple[str, str, str]]:
-    return blocks.committed(ROOT)
-
-
 def evidence_study():
     return findings.load(EVIDENCE, ROOT / "docs/scenarios/seeds", ROOT / "docs/morphology")
 
 
 def test_the_evidence_study_s_findings_are_committed():
-    assert any(args == "docs/evidence" for module, args, _ in committed() if module == "modexp.findings")
+    assert any(args == "docs/evidence" for module, args, _ in blocks.committed(ROOT) if module == "modexp.findings")
 
 
-@pytest.mark.parametrize("module, args, table", committed(), ids=lambda v: v if " " not in v else None)
+@pytest.mark.parametrize("module, args, table", blocks.committed(ROOT), ids=lambda v: v if " " not in v else None)
 def test_a_committed_table_is_what_its_command_prints(module, args, table, capsys, monkeypatch):
     monkeypatch.chdir(ROOT)
     assert importlib.import_module(module).main(args.split()) == 0
