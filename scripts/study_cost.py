@@ -9,9 +9,11 @@ args it added) and the dry runs' job stats
 estimate, peak memory, results/ on disk, progress, failed jobs with their cause, resumes and
 what they recomputed) and, beside it, a CSV of the per-stage table. It works on an unfinished
 run: the progress row says how far it is, the still-to-do row what is left and its hours at the
-mean wall of the jobs done so far.
+mean wall of the jobs done so far. With --beside, it says how long another study (another work
+dir) ran on the same machine meanwhile, from both runs' logs: wall times made beside it are not
+the machine's own.
 
-  .venv/bin/python scripts/study_cost.py /work/full --out docs/full/cost.md
+  .venv/bin/python scripts/study_cost.py /work/full --out docs/full/cost.md --beside /work/chains2
 """
 
 from __future__ import annotations
@@ -284,6 +286,32 @@ def to_do(plans: dict[int, Path], logs: dict[int, dict], jobs: pd.DataFrame) -> 
             + (f", not counting the {unknown} jobs of rules with none measured yet" if unknown else ""))
 
 
+def spans(starts: pd.DataFrame) -> list[tuple[dt.datetime, dt.datetime]]:
+    """The time each start's run was going: from its log's first time to its last."""
+    return [(a, b) for a, b in zip(starts["first log time"], starts["last log time"]) if pd.notna(a) and pd.notna(b)]
+
+
+def overlap(mine: list, theirs: list) -> dt.timedelta:
+    """How long two runs' spans were going at the same time (each run's own spans do not overlap)."""
+    return sum((max(min(b, d) - max(a, c), dt.timedelta()) for a, b in mine for c, d in theirs), dt.timedelta())
+
+
+def beside(workdir: Path, starts: pd.DataFrame, others: list[Path]) -> list[tuple[str, str]]:
+    """Summary rows: how long the run went, and how much of it another study ran on the same
+    machine, from both runs' logs. Timings made beside another run are not the machine's own."""
+    mine = spans(starts)
+    going = sum((b - a for a, b in mine), dt.timedelta())
+    rows = [("time its starts ran (first to last log time)", f"{going.total_seconds() / 3600:.2f} h")]
+    for other in others:
+        logs = {n: parse_log(path) for n, path in numbered(other, "run{n}.log").items()}
+        if not logs:
+            raise SystemExit(f"--beside {other}: no logs/run*.log there; not a study's work directory")
+        shared = overlap(mine, spans(resumes(other, logs)))
+        rows.append((f"of it beside {other}", f"{shared.total_seconds() / 3600:.2f} h "
+                     f"({shared / going:.0%}), from the logs of both" if going else "0 h"))
+    return rows
+
+
 def markdown(frame: pd.DataFrame) -> str:
     """A frame as a Markdown table (pandas' to_markdown needs tabulate, which the project lacks)."""
     def cell(x) -> str:
@@ -294,8 +322,9 @@ def markdown(frame: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def report(workdir: Path) -> tuple[str, pd.DataFrame]:
-    """The Markdown report and the per-stage table."""
+def report(workdir: Path, others: list[Path] = ()) -> tuple[str, pd.DataFrame]:
+    """The Markdown report and the per-stage table; OTHERS: work dirs of studies run on the same
+    machine meanwhile."""
     results = workdir / "results"
     if not results.is_dir():
         raise SystemExit(f"{workdir}: no results/ folder; not a study's work directory")
@@ -332,6 +361,7 @@ def report(workdir: Path) -> tuple[str, pd.DataFrame]:
         ("peak memory (max_rss)", f"{total['max_rss_mb'].iloc[0]} MB, {total['peak_job'].iloc[0]}" if len(total) else ""),
         ("results/ on disk", f"{size / 1e6:.1f} MB ({size:,} bytes)"),
         ("failed jobs", len(fails)),
+        *beside(workdir, starts, list(others)),
     ], columns=["what", "value"])), "",
         "## Wall time per stage and robot", "",
         "Sums of the jobs' wall seconds (`s`) and CPU seconds (`cpu_time`) in their benchmark files; "
@@ -349,8 +379,11 @@ def main() -> None:
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
     ap.add_argument("workdir", type=Path, help="the study's work directory (with results/ and logs/)")
     ap.add_argument("--out", type=Path, required=True, help="the Markdown report; the CSV goes beside it")
+    ap.add_argument("--beside", type=Path, action="append", default=[], metavar="DIR",
+                    help="the work dir of another study that ran on this machine meanwhile (repeatable): "
+                         "the report says how much of the run it overlapped")
     args = ap.parse_args()
-    text, table = report(args.workdir)
+    text, table = report(args.workdir, args.beside)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(text)
     table.to_csv(args.out.with_suffix(".csv"), index=False)

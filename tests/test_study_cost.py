@@ -176,3 +176,21 @@ def test_still_to_do_knows_a_job_by_its_rule_and_a_failed_dry_run_from_a_finishe
     write(work / "logs/run4.log", RUN2)  # a start without its plan: its leftovers are not known
     logs[4] = study_cost.parse_log(work / "logs/run4.log")
     assert study_cost.to_do(study_cost.numbered(work, "plan{n}.txt"), logs, jobs) is None
+
+
+def test_beside_says_how_long_another_study_ran_meanwhile(tmp_path):
+    work = fake_workdir(tmp_path)  # its runs go 20:01:17-20:03:00 and 08:00-09:30 the next day
+    other = tmp_path / "other"
+    write(other / "logs/run1.log", "[Thu Dec 17 09:00:00 2026]\nlocalrule evaluate:\n[Thu Dec 17 10:00:00 2026]\n")
+    out = tmp_path / "cost.md"
+    done = run(work, "--out", out, "--beside", other)
+    assert done.returncode == 0, done.stderr
+    md = out.read_text()
+    going = 1.5 + 103 / 3600
+    assert f"| time its starts ran (first to last log time) | {going:.2f} h |" in md
+    assert f"| of it beside {other} | 0.50 h ({0.5 / going:.0%}), from the logs of both |" in md
+
+    bad = run(work, "--out", tmp_path / "bad.md", "--beside", tmp_path / "nothing")
+    assert bad.returncode != 0
+    assert bad.stderr.strip() == f"--beside {tmp_path / 'nothing'}: no logs/run*.log there; not a study's work directory"
+    assert not (tmp_path / "bad.md").exists()
