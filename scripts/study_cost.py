@@ -296,7 +296,7 @@ def overlap(mine: list, theirs: list) -> dt.timedelta:
     return sum((max(min(b, d) - max(a, c), dt.timedelta()) for a, b in mine for c, d in theirs), dt.timedelta())
 
 
-def beside(workdir: Path, starts: pd.DataFrame, others: list[Path]) -> list[tuple[str, str]]:
+def beside(starts: pd.DataFrame, others: list[Path]) -> list[tuple[str, str]]:
     """Summary rows: how long the run went, and how much of it another study ran on the same
     machine, from both runs' logs. Timings made beside another run are not the machine's own."""
     mine = spans(starts)
@@ -361,7 +361,7 @@ def report(workdir: Path, others: list[Path] = ()) -> tuple[str, pd.DataFrame]:
         ("peak memory (max_rss)", f"{total['max_rss_mb'].iloc[0]} MB, {total['peak_job'].iloc[0]}" if len(total) else ""),
         ("results/ on disk", f"{size / 1e6:.1f} MB ({size:,} bytes)"),
         ("failed jobs", len(fails)),
-        *beside(workdir, starts, list(others)),
+        *beside(starts, others),
     ], columns=["what", "value"])), "",
         "## Wall time per stage and robot", "",
         "Sums of the jobs' wall seconds (`s`) and CPU seconds (`cpu_time`) in their benchmark files; "
