@@ -13,7 +13,7 @@ mean wall of the jobs done so far. With --beside, it says how long another study
 dir) ran on the same machine meanwhile, from both runs' logs: wall times made beside it are not
 the machine's own.
 
-  .venv/bin/python scripts/study_cost.py /work/full --out docs/full/cost.md --beside /work/chains2
+  .venv/bin/python scripts/study_cost.py /work/full --out docs/full/cost.md --beside /work/chains
 """
 
 from __future__ import annotations
