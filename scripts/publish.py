@@ -3,7 +3,7 @@
 
   .venv/bin/python scripts/publish.py study /work/full docs/full --source /work/full-src --report
   .venv/bin/python scripts/publish.py fig13 /work/full docs/fig13 --source /work/full-src
-  .venv/bin/python scripts/publish.py comparison/chains /work/chains docs/scenarios/chains --source /work/chains-src
+  .venv/bin/python scripts/publish.py comparison/chains /work/chains docs/scenarios/chains --source /work/full-src
 
 `study`: the tables and figures (PNG; the PDFs stay in the work dir) the paper study writes, and
 its `study.json` with `commit` added: the workflow's own record holds no commit (a commit is not
