@@ -38,14 +38,19 @@ $(STAMP): pyproject.toml $(LOCK)
 
 install: $(STAMP)
 
+# A run of hours polls its scheduler once a minute, not Snakemake's once a second (61 % of a core with 1,200
+# ready jobs, benchmarks/scheduler_poll.py), and waits up to a minute to exit; the smoke study keeps the default.
+POLL = --max-jobs-per-timespan 6000/1m
+
 study: install          ## the paper's full study (config/config.yaml and the CONFIG overlays)
 	$(RECOVER)
-	$(RUN) $(BIN)/snakemake --cores $(CORES) $(CONFIGFILES)
+	$(RUN) $(BIN)/snakemake --cores $(CORES) $(POLL) $(CONFIGFILES)
 
 quick: override CONFIG := config/quick.yaml $(CONFIG)
 quick: study            ## the quick study, about 35 minutes on 2 cores
 
 smoke: override CONFIG := config/smoke.yaml $(CONFIG)
+smoke: override POLL :=
 smoke: study            ## every stage on a tiny budget, a few minutes
 
 test: install           ## the test suite

@@ -4,7 +4,8 @@ Snakemake's default rate limit (100/1s) makes the scheduler wake every second, a
 looks at every ready job's inputs and runs its job selection. The full study has about 1,200 ready
 jobs for most of its run and one 2-thread job at a time on 2 cores, so that polling is work the
 studies' jobs do not get. A job that ends wakes the scheduler anyway, so a long timespan with as
-many jobs in it loses nothing locally. This runs a workflow of N ready jobs that only sleep, one
+many jobs in it loses nothing locally while jobs run; but Snakemake then waits up to a timespan
+to exit (its last re-evaluation timer is not a daemon thread), which this measures too. This runs a workflow of N ready jobs that only sleep, one
 at a time, under each setting side by side, and measures the Snakemake process's CPU seconds
 (/proc) over the same wall time after its start-up.
 
@@ -41,8 +42,9 @@ def cpu_seconds(pid: int) -> float:
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
-def measure(setting: str, jobs: int, seconds: float, warmup: float) -> tuple[float, int]:
-    """CPU seconds Snakemake spent in `seconds` of wall time, and the jobs done by then."""
+def measure(setting: str, jobs: int, seconds: float, warmup: float) -> tuple[float, int, float]:
+    """CPU seconds Snakemake spent in `seconds` of wall time, the jobs done by then, and the
+    seconds from an interrupt to its exit."""
     with tempfile.TemporaryDirectory() as work:
         work = Path(work)
         (work / "Snakefile").write_text(SNAKEFILE)
@@ -60,9 +62,10 @@ def measure(setting: str, jobs: int, seconds: float, warmup: float) -> tuple[flo
             used = cpu_seconds(run.pid) - start
             done = len(list((work / "out").glob("*.txt")))
         finally:
+            stop = time.monotonic()
             run.send_signal(signal.SIGINT)
             run.wait()
-        return used, done
+        return used, done, time.monotonic() - stop
 
 
 def main(argv=None) -> None:
@@ -72,11 +75,11 @@ def main(argv=None) -> None:
     parser.add_argument("--warmup", type=float, default=20, help="seconds of start-up left out")
     parser.add_argument("--settings", nargs="+", default=["100/1s", "6000/1m"])
     args = parser.parse_args(argv)
-    print("| --max-jobs-per-timespan | Snakemake CPU s | share of one core | jobs done |")
-    print("| --- | --- | --- | --- |")
+    print("| --max-jobs-per-timespan | Snakemake CPU s | share of one core | jobs done | exit s |")
+    print("| --- | --- | --- | --- | --- |")
     for setting in args.settings:
-        used, done = measure(setting, args.jobs, args.seconds, args.warmup)
-        print(f"| {setting} | {used:.1f} | {100 * used / args.seconds:.1f} % | {done} |")
+        used, done, exit_s = measure(setting, args.jobs, args.seconds, args.warmup)
+        print(f"| {setting} | {used:.1f} | {100 * used / args.seconds:.1f} % | {done} | {exit_s:.1f} |")
 
 
 if __name__ == "__main__":

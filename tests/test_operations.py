@@ -120,6 +120,20 @@ def test_clean_on_a_terminal_asks(tmp_path, answer, deleted):
     assert (study / "results").exists() != deleted
 
 
+@needs_make
+def test_long_studies_poll_the_scheduler_once_a_minute_and_the_smoke_study_at_snakemakes_default():
+    """At Snakemake's 100/1s a long run spends a share of a core looking at its ready jobs; a long
+    timespan makes every run wait up to that long to exit (benchmarks/scheduler_poll.py)."""
+    def snakemake_line(target):
+        run = subprocess.run(["make", "-n", "--no-print-directory", "-C", str(ROOT), target],
+                             capture_output=True, text=True, timeout=30)
+        return next(line for line in run.stdout.splitlines() if "bin/snakemake" in line)
+    assert "--max-jobs-per-timespan 6000/1m" in snakemake_line("study")
+    assert "--max-jobs-per-timespan 6000/1m" in snakemake_line("quick")
+    assert "--max-jobs-per-timespan" not in snakemake_line("smoke")
+    assert "--max-jobs-per-timespan 6000/1m" in (ROOT / "scripts/long_run.sh").read_text()
+
+
 # -------------------------------------------------------------------------------- self-unlock
 def lock(directory: Path) -> dict:
     locks = directory / ".snakemake/locks"
