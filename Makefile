@@ -38,7 +38,7 @@ $(STAMP): pyproject.toml $(LOCK)
 
 install: $(STAMP)
 
-# A run of hours polls its scheduler once a minute, not Snakemake's once a second (61 % of a core with 1,200
+# A run of hours polls its scheduler once a minute, not Snakemake's once a second (58 % of a core with 1,200
 # ready jobs, benchmarks/scheduler_poll.py), and waits up to a minute to exit; the smoke study keeps the default.
 POLL = --max-jobs-per-timespan 6000/1m
 
