@@ -4,8 +4,8 @@ Reads the Snakemake benchmark files under WORKDIR/results in either layout (the 
 `results/store/{key}/benchmarks/...` or the older `results/benchmarks/...`: a file is known by
 its path after `benchmarks/`), the Snakemake logs `WORKDIR/logs/run*.log` (one per start or
 resume), `logs/resumes.txt` (scripts/long_run.sh's line per start: time, commit, the Snakemake
-args it added) and the dry runs' job stats
-`logs/plan*.txt`. Writes a Markdown report (wall and CPU time per stage and robot against the
+args it added; scripts/checkpoint.py's line per restore into a lost work dir) and the dry
+runs' job stats `logs/plan*.txt`. Writes a Markdown report (wall and CPU time per stage and robot against the
 estimate, peak memory, results/ on disk, progress, failed jobs with their cause, resumes and
 what they recomputed) and, beside it, a CSV of the per-stage table. It works on an unfinished
 run: the progress row says how far it is, the still-to-do row what is left and its hours at the
@@ -214,13 +214,17 @@ def numbered(workdir: Path, pattern: str) -> dict[int, Path]:
 def resumes(workdir: Path, logs: dict[int, dict]) -> pd.DataFrame:
     """Each start (resumes.txt), its plan (what it had to compute) and what its run did: jobs
     finished, failed and rerun as incomplete."""
-    starts, last = {}, None
+    starts, last, restored = {}, None, None
     text = workdir / "logs" / "resumes.txt"
-    # scripts/long_run.sh's lines: "{time} run{n} commit {commit} planned: {jobs} jobs[ args: {args}]"
+    # scripts/long_run.sh's lines: "{time} run{n} commit {commit} planned: {jobs} jobs[ args: {args}]";
+    # scripts/checkpoint.py's: "{time} restored {files} files from {folder} ({parts} parts)", before a start
     for line in text.read_text().splitlines() if text.is_file() else []:
+        if m := re.match(r"\S+ restored (\d+) files from (\S+)", line):
+            restored = f"{int(m.group(1)):,} files from {m.group(2)}"
         if m := re.match(r"(\S+) run(\d+) commit (\S+) planned:", line):
             last = int(m.group(2))
-            starts[last] = {"at": m.group(1), "commit": m.group(3)}
+            starts[last] = {"at": m.group(1), "commit": m.group(3), "restored": restored or ""}
+            restored = None
         if (m := re.search(r"jobs args: (.*)$", line)) and last is not None:
             starts[last]["args"] = m.group(1)
     plans = numbered(workdir, "plan{n}.txt")
@@ -235,9 +239,11 @@ def resumes(workdir: Path, logs: dict[int, dict]) -> pd.DataFrame:
                      "plan per rule": ", ".join(f"{r} {c}" for r, c in sorted(plan.items()) if r != "total"),
                      "done": done, "finished": log.get("finished"), "failed": len(log.get("errors", [])),
                      "rerun incomplete": "; ".join(f"{i['rule']} {i['what']}".strip() for i in log.get("incomplete", [])),
-                     "first log time": log.get("start"), "last log time": log.get("end")})
+                     "first log time": log.get("start"), "last log time": log.get("end"),
+                     "restored before it": starts.get(n, {}).get("restored", "")})
     return pd.DataFrame(rows, columns=["start", "at", "commit", "args", "planned", "plan per rule", "done", "finished",
-                                       "failed", "rerun incomplete", "first log time", "last log time"])
+                                       "failed", "rerun incomplete", "first log time", "last log time",
+                                       "restored before it"])
 
 
 def failures(workdir: Path, logs: dict[int, dict]) -> pd.DataFrame:

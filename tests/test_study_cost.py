@@ -86,6 +86,7 @@ def fake_workdir(tmp_path: Path) -> Path:
     write(work / "logs/run2.log", RUN2)
     write(work / "logs/resumes.txt", "2026-12-16T20:01:02Z run1 commit aaaa111 planned: 10 jobs\n"
           "unlock_if_idle: removed the stale Snakemake lock\n"
+          "2026-12-17T07:59:00Z restored 1234 files from checkpoints/full (1 parts)\n"
           "2026-12-17T08:00:00Z run2 commit bbbb222 planned: 5 jobs args: --set-threads evaluate=1\n")
     write(work / "logs/plan1.txt", "fresh start; dry run before resume 1 planned 10 jobs (total), "
           "4 adapted, 6 evaluate\n")
@@ -134,6 +135,7 @@ def test_cost_table_from_both_layouts(tmp_path):
     resume = next(line for line in md.splitlines() if line.startswith("| 2 | 2026-12-17T08:00:00Z"))
     assert "| bbbb222 | --set-threads evaluate=1 | 5 | adapted 2, evaluate 3 | 3 | 1 | 0 |" in resume
     assert "evaluate root=results/, robot=lizard, strategy=r, broken=0-1" in resume
+    assert resume.endswith("| 1,234 files from checkpoints/full |")  # the restore before that start
 
 
 def test_disk_size_counts_a_link_once(tmp_path):

@@ -1,0 +1,90 @@
+"""scripts/checkpoint.py: a long run's finished files saved in parts and restored into a work
+folder the machine lost, so that Snakemake recomputes none of them."""
+
+import base64
+import os
+import shutil
+import sys
+from pathlib import Path
+
+import pytest
+
+from conftest import ROOT
+from test_publish import source_repo
+from test_store import plans_nothing_computed
+
+sys.path.insert(0, str(ROOT / "scripts"))
+import checkpoint  # noqa: E402
+
+
+def work(tmp_path: Path) -> Path:
+    """A work folder: a finished output, a running job's output (marked incomplete), its log, a temporary file."""
+    folder = tmp_path / "work"
+    for path, text in {"results/store/k1/primitives/q/a/1.json": "done", "results/store/k1/trials/q/a/2.json": "half",
+                       "results/store/k1/logs/a/q/2.log": "started", "results/store/k1/trials/q/a/.2.json.x": "tmp",
+                       "logs/resumes.txt": "run1\n"}.items():
+        (folder / path).parent.mkdir(parents=True, exist_ok=True)
+        (folder / path).write_text(text)
+    os.symlink("store/k1/primitives/q/a/1.json", folder / "results/link.json")
+    marker = folder / ".snakemake/incomplete" / base64.urlsafe_b64encode(b"results/store/k1/trials/q/a/2.json").decode()
+    marker.parent.mkdir(parents=True)
+    marker.write_text("")
+    return folder
+
+
+def test_save_keeps_finished_files_and_then_only_what_is_new_or_changed(tmp_path):
+    source, head = source_repo(tmp_path)
+    folder, saved = work(tmp_path), tmp_path / "checkpoint"
+    assert checkpoint.main(["save", str(folder), str(saved), "--source", str(source)]) == 0
+    listed = checkpoint.manifest(saved)
+    assert sorted(listed) == ["logs/resumes.txt", "results/link.json", "results/store/k1/logs/a/q/2.log",
+                              "results/store/k1/primitives/q/a/1.json"]  # not the incomplete output, nor the temporary
+    assert (saved / "COMMIT").read_text().strip() == head
+    (folder / "results/store/k1/logs/a/q/2.log").write_text("started and finished")
+    (folder / ".snakemake/incomplete").rename(tmp_path / "done")
+    assert checkpoint.main(["save", str(folder), str(saved), "--source", str(source)]) == 0
+    second = {p for p, (_, part) in checkpoint.manifest(saved).items() if part == "part02.tar.xz"}
+    assert second == {"results/store/k1/logs/a/q/2.log", "results/store/k1/trials/q/a/2.json"}
+    assert checkpoint.save(folder, saved, source) == []  # nothing new
+
+
+def test_restore_gives_back_the_last_saved_bytes_with_one_modification_time(tmp_path):
+    source, _ = source_repo(tmp_path)
+    folder, saved = work(tmp_path), tmp_path / "checkpoint"
+    checkpoint.save(folder, saved, source)
+    (folder / "results/store/k1/logs/a/q/2.log").write_text("finished")
+    checkpoint.save(folder, saved, source)
+    lost = tmp_path / "lost"
+    assert checkpoint.main(["restore", str(saved), str(lost), "--source", str(source)]) == 0
+    assert (lost / "results/store/k1/logs/a/q/2.log").read_text() == "finished"
+    assert (lost / "results/link.json").is_symlink() and (lost / "results/link.json").read_text() == "done"
+    assert not (lost / "results/store/k1/trials/q/a/2.json").exists()
+    times = {p.lstat().st_mtime for p in (lost / "results").rglob("*") if not p.is_dir()}
+    assert len(times) == 1
+    assert "restored 4 files" in (lost / "logs/resumes.txt").read_text().splitlines()[-1]
+
+
+def test_restore_refuses_a_folder_that_holds_a_run_another_commit_or_changed_bytes(tmp_path, capsys):
+    source, _ = source_repo(tmp_path)
+    folder, saved = work(tmp_path), tmp_path / "checkpoint"
+    checkpoint.save(folder, saved, source)
+    assert checkpoint.main(["restore", str(saved), str(folder), "--source", str(source)]) == 1
+    assert "work/results exists" in capsys.readouterr().err
+    (saved / "COMMIT").write_text("0" * 40 + "\n")
+    assert checkpoint.main(["restore", str(saved), str(tmp_path / "a"), "--source", str(source)]) == 1
+    assert "holds a run of 0000" in capsys.readouterr().err
+    checkpoint.save(folder, tmp_path / "other", source)
+    lines = (tmp_path / "other" / checkpoint.MANIFEST).read_text().splitlines()
+    lines[1] = lines[1].split("\t")[0] + "\t" + "f" * 64 + "\t" + lines[1].split("\t")[2]
+    (tmp_path / "other" / checkpoint.MANIFEST).write_text("\n".join(lines) + "\n")
+    assert checkpoint.main(["restore", str(tmp_path / "other"), str(tmp_path / "b"), "--source", str(source)]) == 1
+    assert "nothing was restored" in capsys.readouterr().err and not (tmp_path / "b" / "results").exists()
+
+
+def test_a_restored_smoke_study_plans_nothing_computed(smoke_study, tmp_path):
+    source, _ = source_repo(tmp_path)
+    checkpoint.save(smoke_study, tmp_path / "checkpoint", source)
+    lost = tmp_path / "lost"
+    checkpoint.restore(tmp_path / "checkpoint", lost, source)
+    assert not (lost / ".snakemake").exists()
+    plans_nothing_computed(lost, target="all")
