@@ -1,6 +1,5 @@
 """Random module trees (modexp.morphology) and the morphology study (target `morphology`)."""
 
-import hashlib
 import subprocess
 import sys
 
@@ -165,14 +164,15 @@ def test_paired_compares_m_with_r_robot_by_robot_and_pools_the_random_ones(morph
     assert pooled.beats == beats and pooled.test == "sign test over sets"
 
 
-def test_the_same_config_in_another_folder_gives_the_same_bytes_and_seed_8_other_robots(morphology_study, tmp_path):
+def test_the_same_config_in_another_folder_writes_the_same_robots_and_seed_8_other_robots(morphology_study, tmp_path):
+    """The robot files only: that learning and evaluation give the same bytes in another folder
+    is test_workflow.py's thread-count test, on every result file of the smoke study."""
     overlay = tmp_path / "m.yaml"
     overlay.write_text(SMALL)
-    run = snakemake(tmp_path / "again", "morphology", overlays=[overlay])
+    names = list(robot_files(morphology_study))
+    run = snakemake(tmp_path / "again", *[f"results/morphology/robots/{name}" for name in names], overlays=[overlay])
     assert run.returncode == 0, run.stderr[-3000:]
     assert robot_files(tmp_path / "again") == robot_files(morphology_study)
-    digest = lambda root: hashlib.sha256((root / "results/morphology/summary.csv").read_bytes()).hexdigest()  # noqa: E731
-    assert digest(tmp_path / "again") == digest(morphology_study)
     overlay.write_text(SMALL.replace("seed: 7", "seed: 8"))
     assert snakemake(tmp_path / "other", "morphology", "-n", overlays=[overlay]).returncode == 0
     assert not robot_files(tmp_path / "other")  # a dry run writes no file
