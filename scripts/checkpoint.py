@@ -94,8 +94,9 @@ def finished(workdir: Path) -> list[str]:
 def check_commit(folder: Path, source: Path) -> str:
     """The commit of the run's worktree, which must be the checkpoint's."""
     commit = commit_of(source)
-    if (folder / COMMIT).is_file() and (folder / COMMIT).read_text().strip() != commit:
-        raise CheckpointError(f"{folder} holds a run of {(folder / COMMIT).read_text().strip()}, {source} is at {commit}")
+    held = (folder / COMMIT).read_text().strip() if (folder / COMMIT).is_file() else commit
+    if held != commit:
+        raise CheckpointError(f"{folder} holds a run of {held}, {source} is at {commit}")
     return commit
 
 
@@ -105,19 +106,17 @@ def save(workdir: Path, folder: Path, source: Path) -> list[str]:
         raise CheckpointError(f"{workdir}: no results/ to save")
     commit = check_commit(folder, source)
     saved = manifest(folder)
-    todo = {}  # path -> its bytes, read once: a log still being written is packed as hashed
-    for relative in finished(workdir):
-        data = content(workdir / relative)
-        if saved.get(relative, (None,))[0] != sha256(data):
-            todo[relative] = data
+    todo = [relative for relative in finished(workdir)
+            if saved.get(relative, (None,))[0] != sha256(content(workdir / relative))]
     if not todo:
         return []
     parts = sorted(folder.glob("part*.tar.xz"))
     part = f"part{len(parts) + 1:02d}.tar.xz"
     folder.mkdir(parents=True, exist_ok=True)
-    with tempfile.NamedTemporaryFile(dir=folder, prefix=f".{part}.", delete=False) as tmp:
+    with tempfile.NamedTemporaryFile(dir=folder, prefix=f".{part}.") as tmp:  # removed unless renamed
         with tarfile.open(fileobj=tmp, mode="w:xz") as tar:
-            for relative, data in todo.items():
+            for relative in todo:  # read again, once: a log still being written is packed as hashed
+                data = content(workdir / relative)
                 info = tar.gettarinfo(workdir / relative, arcname=relative)
                 info.mtime, info.uid, info.gid, info.uname, info.gname = 0, 0, 0, "", ""
                 if info.isreg():
@@ -125,10 +124,10 @@ def save(workdir: Path, folder: Path, source: Path) -> list[str]:
                     tar.addfile(info, io.BytesIO(data))
                 else:
                     tar.addfile(info)
-    os.chmod(tmp.name, 0o644)
-    os.replace(tmp.name, folder / part)
-    for relative, data in todo.items():
-        saved[relative] = (sha256(data), part)
+                saved[relative] = (sha256(data), part)
+        tmp.flush()
+        os.chmod(tmp.name, 0o644)
+        os.link(tmp.name, folder / part)
     text = HEADER + "".join(f"{p}\t{d}\t{n}\n" for p, (d, n) in sorted(saved.items()))
     with tempfile.NamedTemporaryFile("w", dir=folder, prefix=f".{MANIFEST}.", delete=False) as tmp:
         tmp.write(text)
