@@ -37,9 +37,8 @@ import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
-from modexp.study import record_path  # noqa: E402
-from publish import PublishError, commit_of  # noqa: E402  (scripts/publish.py)
+from modexp.study import record_path
+from publish import PublishError, commit_of  # scripts/publish.py, beside this file
 
 SAVED = ("results", "logs")  # the work folder's folders a checkpoint keeps
 MANIFEST = "MANIFEST.tsv"
