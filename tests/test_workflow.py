@@ -179,7 +179,9 @@ def test_the_budget_extension_changes_nothing_defined_at_k_max(smoke_study, tmp_
 # The smoke study's primitives and s-ratios at 97e8c10, the commit before issue 35's options
 # (primitives.start, rrt.turned_over): with both defaults they must not change. Sets learned
 # only since (Fig. 11's and Fig. 13's 3-7 and 2-6) are not here. A deliberate change of learning
-# or planning changes them: say so in the commit and write the new digests here.
+# or planning changes them: say so in the commit and write the new digests here. Three changed
+# with cost.distance (the Quadropod's adapted/6, taskbased/none, executed/r/2-6): in each only
+# the last bit of a primitive's `displacement`, which BLAS's AVX-512 dot product had computed.
 BEFORE_ISSUE_35 = {
     "results/primitives/lizard/adapted/3.json": "efbd75276d55dbe4ecadf53e45f0562daf1bbf4065ca42b823dcea75e15973f3",
     "results/primitives/lizard/adapted/none.json": "8e5faea80e256ebc8f8756937c637b706becdefb05fbaf7a73d4fbf46e3ae143",
@@ -187,12 +189,12 @@ BEFORE_ISSUE_35 = {
     "results/primitives/lizard/predefined.json": "3bbcc456ad05f35a5528cc997d651d98fe873af29ad8ece9f9c7bdd196983428",
     "results/primitives/lizard/taskbased/3.json": "c2e54c08bfeef6ef70241813729e59019a63c54a815a091728f0bd8cd99b8d67",
     "results/primitives/lizard/taskbased/none.json": "434615d03fa8d9578776e109f94f56e75750366e0946363b0d2c491acfe0ee04",
-    "results/primitives/quadropod/adapted/6.json": "8678f11bd4077ff6e364d3d9809bf59d26ae26599f11c0c4ffdba718691642d2",
+    "results/primitives/quadropod/adapted/6.json": "7049213c0f6dc9baa2c153c22192a2989c0a589e78df987b0341308dbd4ebc9b",
     "results/primitives/quadropod/adapted/none.json": "b772d97257d96308d38a54719ab0c1c0f7b5e4973119a153637f91fb91893bfe",
-    "results/primitives/quadropod/executed/r/2-6.json": "6ff66c84413533085aae08a857740e11be162ee0da044df47308d86b48f12a8a",
+    "results/primitives/quadropod/executed/r/2-6.json": "59f56821b7fce9656f47e507498aec8700b2fa4194ffd47a8a010dfc5c2555a8",
     "results/primitives/quadropod/predefined.json": "21c31bd10903d64847ffd7dcc5e50b987caa47a26190c15931680273a6717198",
     "results/primitives/quadropod/taskbased/6.json": "93e2970eb563ff4275c1a779ac461343576d9124b0110eff4ceb5ca50dcf348b",
-    "results/primitives/quadropod/taskbased/none.json": "e34209ffa4d15b94fb3c61de23ad12aa2251c6638a25c32cd244c4aaa79e6bfa",
+    "results/primitives/quadropod/taskbased/none.json": "d484bd5f6b50505f92633558407fc74df4b93eee3c132452879d78723aca99b6",
     "results/tables/sratio.csv": "59eb9018cc0b807dee25843c28da800aeb416747432f98f278ac62937e3363f2",
 }
 

@@ -23,11 +23,16 @@ def virtual_goal(start: np.ndarray, heading: float, direction: str, distance: fl
     return np.asarray(start, dtype=float) + distance * np.array([np.cos(angle), np.sin(angle), 0.0])
 
 
+def distance(a, b):
+    """|a - b| over the last axis. Not np.linalg.norm of one vector: that is BLAS's dot product,
+    whose last bit depends on the kernel the machine picks (OPENBLAS_CORETYPE), and a result's
+    bytes must not (tests/test_blas.py)."""
+    return np.linalg.norm(np.asarray(a, dtype=float) - b, axis=-1)
+
+
 def progress(start, end, goal, feasible) -> np.ndarray:
     """D - d for a batch: start, end (batch, 3) pivot positions, goal (batch, 3)."""
-    D = np.linalg.norm(np.asarray(goal) - start, axis=-1)
-    d = np.linalg.norm(np.asarray(goal) - end, axis=-1)
-    return np.where(feasible, D - d, WORST)
+    return np.where(feasible, distance(goal, start) - distance(goal, end), WORST)
 
 
 def hull_area(points) -> float:

@@ -42,6 +42,7 @@ import mujoco
 import numpy as np
 import pandas as pd
 
+from . import cost
 from . import failure as failures
 from . import lockstep
 from .config import FIG13_MODES as MODES, FIG13_SCENE as SCENE, FIG13_TASK as TASK  # noqa: F401 (the module's names)
@@ -174,12 +175,12 @@ def _plan_record(result) -> dict:
 
 def _run_row(case: Case, gap: float, mode: str, run: int, robots: int, ex: Execution, goal, d_goal, plans,
              planned_end=None, kept: int = 0, checks: int = 0, stop: str = "plan_end") -> dict:
-    distance = float(np.linalg.norm(ex.end - goal))
+    distance = float(cost.distance(ex.end, goal))
     return {"case": case.name, "robot": case.robot, "strategy": case.strategy, "broken": case.broken,
             "scene": case.scene, "gap": gap, "mode": mode, "run": run, "physical": run % robots,
             "planned": plans[0]["reached"], "success": distance < d_goal and not (ex.turned_over or ex.diverged),
             "end_distance": distance,
-            "end_offset": float(np.linalg.norm(ex.end - planned_end)) if planned_end is not None else np.nan,
+            "end_offset": float(cost.distance(ex.end, planned_end)) if planned_end is not None else np.nan,
             "stop": "turned_over" if ex.turned_over else "diverged" if ex.diverged else stop,
             "primitives": ex.primitives, "replans": len(plans) - 1, "kept": kept, "check_rollouts": checks,
             "robot_seconds": round(ex.seconds, 6),
@@ -303,7 +304,7 @@ def _replan(learner: Learner, x: np.ndarray, failure: Failure, names, live: list
                 continue
             aim = aims[r["gap"]]
             pose = ex.measure()
-            inside = np.linalg.norm(pose[:2] - goal) < aim["rrt"]["d_goal"]
+            inside = cost.distance(pose[:2], goal) < aim["rrt"]["d_goal"]
             if inside or ex.primitives >= fig["max_primitives"]:
                 r["stop"] = "in_goal" if inside else "max_primitives"
                 done.append(r)

@@ -119,7 +119,7 @@ class Learner:
                 "feasible": bool(outcome.feasible[k]),
                 "reason": REASONS[int(outcome.reason[k])],
                 "end_pose": {"x": end[0], "y": end[1], "z": end[2], "yaw": float(outcome.heading[k])},
-                "displacement": float(np.linalg.norm(end[:2] - self.start_pivot()[:2])),
+                "displacement": float(cost.distance(end[:2], self.start_pivot()[:2])),
                 "trajectory": (outcome.pivot[k, self._kept, :2] / self.size).round(4).tolist(),
             })
         return out

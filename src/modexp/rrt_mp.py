@@ -59,7 +59,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import cpg, lockstep
+from . import cost, cpg, lockstep
 from .failure import Failure
 from .primitive import Learner
 
@@ -161,7 +161,7 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
     tree = Tree()
     tree.add(start, start[1:3] / size, -1, -1, None, 0.0)
     simulations = hits = idle = 0
-    closest = float(np.linalg.norm(tree.pivots[0] - goal))
+    closest = float(cost.distance(tree.pivots[0], goal))
 
     def arrival(path) -> int | None:
         """The physics step at which a pivot path (steps + 1, 2) counts as in the goal, if any."""
@@ -175,7 +175,7 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
         """The edge's closest approach to the goal where the goal test looks: its end, or with
         goal_on_path every step it runs (up to where it is cut in the goal)."""
         if not rrt["goal_on_path"]:
-            return float(np.linalg.norm(path[-1] - goal))
+            return float(cost.distance(path[-1], goal))
         return float(np.min(np.linalg.norm(path[1:(arrived or nstep) + 1] - goal, axis=1)))
 
     def nearest(point) -> int:
@@ -194,10 +194,10 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
 
     def finish(success, iterations, node=None):
         node = tree.nearest(goal) if node is None else node
-        return Result(success, iterations, tree, node, float(np.linalg.norm(tree.pivots[node] - goal)),
+        return Result(success, iterations, tree, node, float(cost.distance(tree.pivots[node], goal)),
                       simulations, hits, idle_iterations=idle, closest=closest)
 
-    if np.linalg.norm(tree.pivots[0] - goal) < rrt["d_goal"]:
+    if cost.distance(tree.pivots[0], goal) < rrt["d_goal"]:
         return dataclasses.replace(finish(True, 0, 0), reached_at=0)
     k_max = rrt["k_max"]
     at_budget = None  # the run as it stood at K_max, once it missed the goal by then
@@ -238,7 +238,7 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
         if not feasible:
             idle += 1
             continue
-        best = min(feasible, key=lambda j: np.linalg.norm(results[j][1] - q_rand))
+        best = min(feasible, key=lambda j: cost.distance(results[j][1], q_rand))
         state, pivot, _, arrived, edge_approach = results[best]
         if arrived is not None:  # the node is where the robot stopped, in the goal
             pivot = state[1:3] / size
@@ -248,7 +248,7 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
         exhausted.append(not len(primitives))
         if edges[best][0] >= 0:
             try_out(near, edges[best][0])
-        closest = min(closest, edge_approach, float(np.linalg.norm(tree.pivots[node] - goal)))
+        closest = min(closest, edge_approach, float(cost.distance(tree.pivots[node], goal)))
         if arrived is not None:
             if at_budget is None:
                 return dataclasses.replace(finish(True, iteration, node), reached_at=iteration)

@@ -118,9 +118,9 @@ class Backend:
         states = np.asarray(states, dtype=float)
         states = states[None] if states.ndim == 1 else states
         up = body_rotations(self.model, rest[None])[0, :, 2, :]  # per body, the local axis pointing up at rest
-        height = np.einsum("...bi,bi->...b", body_rotations(self.model, states)[..., 2, :], up)
+        height = (body_rotations(self.model, states)[..., 2, :] * up).sum(axis=-1)  # not BLAS: cost.distance
         mass = self.model.body_mass[robot_bodies(self.model)]
-        return height @ (mass / mass.sum())
+        return (height * (mass / mass.sum())).sum(axis=-1)
 
     def judged(self, outcome: Outcome, rest: np.ndarray, test: str = "pivot") -> Outcome:
         """The outcome with "turned over" judged by `test`: pivot (as simulated: the pivot's up
