@@ -269,7 +269,7 @@ def rest_of_plan(learner: Learner, steps: list, failure: Failure, start: np.ndar
         outcome = learner.sim.judged(outcome, learner.start, rrt.get("turned_over", "pivot"))  # the planner's test
         if not outcome.feasible[0]:
             return None, k + 1
-        inside = np.linalg.norm(outcome.pivot[0, 1:, :2] / learner.size - goal, axis=1) < rrt["d_goal"]
+        inside = cost.distance(outcome.pivot[0, 1:, :2] / learner.size, goal) < rrt["d_goal"]
         if not rrt["goal_on_path"]:
             inside[:-1] = False
         if inside.any():

@@ -23,6 +23,7 @@ import mujoco
 import numpy as np
 import pandas as pd
 
+from . import cost
 from .failure import Failure
 from .model import compile_model, model_xml
 from .primitive import Learner, seed_for
@@ -92,7 +93,7 @@ class TravelledDistance:
         if self.perturbation is not None:
             controls, _ = servo_commands(self.learner, controls, self.perturbation, self.rng)
         outcome = self.learner.sim.run(self.learner.start, controls, Failure())
-        travelled = np.linalg.norm(outcome.pivot[:, -1, :2] - outcome.pivot[:, 0, :2], axis=1) * CM
+        travelled = cost.distance(outcome.pivot[:, -1, :2], outcome.pivot[:, 0, :2]) * CM
         if self.perturbation is not None:  # the localisation system's error
             travelled = travelled + self.perturbation["measurement_noise"] * CM * self.rng.standard_normal(len(x))
         return np.where(outcome.feasible, travelled, -np.inf)

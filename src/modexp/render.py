@@ -73,6 +73,7 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
+from . import cost  # noqa: E402
 from . import failure as failures  # noqa: E402
 from .failure import Failure  # noqa: E402
 from .figures import PRIMITIVE_COLOURS  # noqa: E402
@@ -290,7 +291,7 @@ def _robot_radius(learner: Learner) -> float:
     mujoco.mj_kinematics(model, data)
     root = model.body_rootid[model.jnt_bodyid[0]]  # the pivot's free joint comes first
     bodies = data.xpos[model.body_rootid == root]
-    return float(np.linalg.norm(bodies[:, :2] - learner.start[1:3], axis=1).max()) + learner.size / 2
+    return float(cost.distance(bodies[:, :2], learner.start[1:3]).max()) + learner.size / 2
 
 
 def _around(xy: np.ndarray, radius: float, height: float) -> np.ndarray:

@@ -85,7 +85,7 @@ class Tree:
         return len(self.states) - 1
 
     def nearest(self, point) -> int:
-        return int(np.argmin(np.linalg.norm(np.array(self.pivots) - point, axis=1)))
+        return int(np.argmin(cost.distance(self.pivots, point)))
 
     def path(self, node: int) -> list[int]:
         nodes = []
@@ -165,7 +165,7 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
 
     def arrival(path) -> int | None:
         """The physics step at which a pivot path (steps + 1, 2) counts as in the goal, if any."""
-        inside = np.linalg.norm(path - goal, axis=1) < rrt["d_goal"]
+        inside = cost.distance(path, goal) < rrt["d_goal"]
         if not rrt["goal_on_path"]:
             return nstep if inside[-1] else None
         steps = np.flatnonzero(inside[1:])
@@ -176,7 +176,7 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
         goal_on_path every step it runs (up to where it is cut in the goal)."""
         if not rrt["goal_on_path"]:
             return float(cost.distance(path[-1], goal))
-        return float(np.min(np.linalg.norm(path[1:(arrived or nstep) + 1] - goal, axis=1)))
+        return float(np.min(cost.distance(path[1:(arrived or nstep) + 1], goal)))
 
     def nearest(point) -> int:
         """q_near: the nearest node, passing exhausted ones by with skip (unless all are)."""
@@ -184,7 +184,7 @@ def grow(learner: Learner, primitives: np.ndarray, failure: Failure, rng: np.ran
             open_nodes = np.flatnonzero(~np.array(exhausted))
             if open_nodes.size:
                 pivots = np.array(tree.pivots)[open_nodes]
-                return int(open_nodes[np.argmin(np.linalg.norm(pivots - point, axis=1))])
+                return int(open_nodes[np.argmin(cost.distance(pivots, point))])
             # every node is exhausted: as keep, the nearest of all (only its random edges can add)
         return tree.nearest(point)
 

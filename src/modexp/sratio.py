@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 from scipy.stats import binomtest
 
-from . import failure
+from . import cost, failure
 from .evaluation import STRATEGIES
 
 THRESHOLDS = np.arange(0, 101, 5)
@@ -100,7 +100,7 @@ def edge_lengths(details: list[dict]) -> pd.DataFrame:
             if parent >= 0:
                 rows.append({"robot": d["robot"], "strategy": d["strategy"], "broken": d["broken"],
                              "level": failure.level(d["broken"]), "from_start": parent == 0,
-                             "length": float(np.linalg.norm(pivots[node] - pivots[parent]))})
+                             "length": float(cost.distance(pivots[node], pivots[parent]))})
     return pd.DataFrame(rows, columns=["robot", "strategy", "broken", "level", "from_start", "length"])
 
 
