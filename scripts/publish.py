@@ -70,7 +70,7 @@ def commit_of(source: Path) -> str:
 
 def report(source: Path, workdir: Path, into: Path, configfiles: list[str]) -> Path:
     """Snakemake's report of the study, built with the workflow it ran with."""
-    out = into / "report.html"
+    out = (into / "report.html").resolve()  # snakemake runs in the work dir
     command = [str(source / ".venv/bin/snakemake"), "-s", str(source / "Snakefile"), "--report", str(out)]
     if configfiles:
         command += ["--configfile", *configfiles]

@@ -66,6 +66,11 @@ def describe(tail: str) -> dict:
     raise ValueError(f"not a benchmark path: {tail}")
 
 
+def job_rules(jobs: pd.DataFrame) -> pd.Series:
+    """The Snakemake rule of each benchmark file's job (the plans and logs count by rule)."""
+    return jobs["stage"].map(JOB_RULE).fillna(jobs["rule"])
+
+
 def benchmark_files(results: Path) -> list[Path]:
     """Every `*.tsv` under a `benchmarks/` folder of results/, each real file once (a link
     to one seen elsewhere is not a second job)."""
@@ -228,20 +233,24 @@ def resumes(workdir: Path, logs: dict[int, dict]) -> pd.DataFrame:
         if (m := re.search(r"jobs args: (.*)$", line)) and last is not None:
             starts[last]["args"] = m.group(1)
     plans = numbered(workdir, "plan{n}.txt")
-    rows = []
+    rows, left = [], None
     for n in sorted(set(starts) | set(plans) | set(logs)):
         plan = parse_plan(plans[n]) if n in plans else {}
         log = logs.get(n, {})
         done, of = log.get("progress", (None, None))
+        planned = plan.get("total", of)
+        # a resume's plan less what the run before it left to do: 0 is nothing recomputed
+        recomputed = planned - left if None not in (planned, left) else ""
+        left = planned - (done or 0) if planned is not None else None
         rows.append({"start": n, "at": starts.get(n, {}).get("at"), "commit": starts.get(n, {}).get("commit"),
                      "args": starts.get(n, {}).get("args", ""),
-                     "planned": plan.get("total", of),
+                     "planned": planned, "recomputed": recomputed,
                      "plan per rule": ", ".join(f"{r} {c}" for r, c in sorted(plan.items()) if r != "total"),
                      "done": done, "finished": log.get("finished"), "failed": len(log.get("errors", [])),
                      "rerun incomplete": "; ".join(f"{i['rule']} {i['what']}".strip() for i in log.get("incomplete", [])),
                      "first log time": log.get("start"), "last log time": log.get("end"),
                      "restored before it": starts.get(n, {}).get("restored", "")})
-    return pd.DataFrame(rows, columns=["start", "at", "commit", "args", "planned", "plan per rule", "done", "finished",
+    return pd.DataFrame(rows, columns=["start", "at", "commit", "args", "planned", "recomputed", "plan per rule", "done", "finished",
                                        "failed", "rerun incomplete", "first log time", "last log time",
                                        "restored before it"])
 
@@ -284,7 +293,7 @@ def to_do(plans: dict[int, Path], logs: dict[int, dict], jobs: pd.DataFrame) -> 
     left = {r: c for r, c in sorted(left.items()) if c > 0}
     if not left:
         return "nothing"
-    mean = jobs.assign(job=jobs["stage"].map(JOB_RULE).fillna(jobs["rule"])).groupby("job")["s"].mean()
+    mean = jobs.assign(job=job_rules(jobs)).groupby("job")["s"].mean()
     known = {r: c * mean[r] for r, c in left.items() if r in mean.index and pd.notna(mean[r])}
     unknown = sum(c for r, c in left.items() if r not in known)
     text = ", ".join(f"{r} {c}" + (f" ({known[r] / 3600:.1f} h)" if r in known else "") for r, c in left.items())
@@ -341,7 +350,7 @@ def report(workdir: Path, others: list[Path] = ()) -> tuple[str, pd.DataFrame]:
     size = disk_size(results)
     plans = numbered(workdir, "plan{n}.txt")
     first_plan = parse_plan(next(iter(plans.values()))) if plans else {}
-    measured = jobs["rule"].value_counts()
+    measured = job_rules(jobs).value_counts()
     per_rule = ", ".join(f"{rule} {measured.get(rule, 0)} of {n}" for rule, n in sorted(first_plan.items())
                          if rule != "total")
     commits = list(dict.fromkeys(starts["commit"].dropna()))
@@ -374,8 +383,10 @@ def report(workdir: Path, others: list[Path] = ()) -> tuple[str, pd.DataFrame]:
         "one job at a time on 2 cores, so the wall sum is the run's time.", "",
         markdown(table), "", "## Failed jobs", "",
         markdown(fails) if len(fails) else "None.", "", "## Starts and resumes", "",
-        "Planned: the dry run's jobs before the start (logs/plan{n}.txt); finished, failed and rerun "
-        "as incomplete: from its Snakemake log (logs/run{n}.log).", "",
+        "Planned: the dry run's jobs before the start (logs/plan{n}.txt); recomputed: that plan less "
+        "what the start before left to do (0: nothing done before was planned again; below 0: a restore "
+        "or another run did some of it); finished, failed and rerun as incomplete: from its Snakemake "
+        "log (logs/run{n}.log).", "",
         markdown(starts) if len(starts) else "No logs.", ""]
     return "\n".join(out), table
 

@@ -133,7 +133,8 @@ def test_cost_table_from_both_layouts(tmp_path):
     assert failed[0].endswith("File x, line 1 / ValueError: set 0-2 has no free module |")
     # the resume: its plan per rule and the incomplete job Snakemake reran
     resume = next(line for line in md.splitlines() if line.startswith("| 2 | 2026-12-17T08:00:00Z"))
-    assert "| bbbb222 | --set-threads evaluate=1 | 5 | adapted 2, evaluate 3 | 3 | 1 | 0 |" in resume
+    # 5 planned where run 1 left 9 (10 less its 1 done): the restore before it did 4 of them
+    assert "| bbbb222 | --set-threads evaluate=1 | 5 | -4 | adapted 2, evaluate 3 | 3 | 1 | 0 |" in resume
     assert "evaluate root=results/, robot=lizard, strategy=r, broken=0-1" in resume
     assert resume.endswith("| 1,234 files from checkpoints/full |")  # the restore before that start
 
