@@ -6,7 +6,8 @@
 Per robot, level and strategy: the share of failure sets at s-ratio 100 % with its 95 % Wilson
 interval over the sets, at K_max and at k_extended; the budget k at which a share first reaches
 more than 70 % (the paper's "more than 70 %" for the Lizard's m, its bar modexp.findings.BARS'); per-run success and the paired
-differences between strategies (rates.csv, paired.csv); and, where trials.csv is there, what
+differences between strategies (rates.csv, paired.csv); the sets that miss 100 % beside those that
+reach it (their primitives' speed and the planner's iterations, speed.csv); and, where trials.csv is there, what
 the runs past K_max cost in simulations.
 """
 
@@ -17,6 +18,7 @@ import sys
 from pathlib import Path
 
 import pandas as pd
+from scipy.stats import spearmanr
 
 from modexp.evaluation import STRATEGIES
 from modexp.findings import BARS
@@ -88,6 +90,23 @@ def paired(rates: pd.DataFrame, differences: pd.DataFrame, measure: str = "succe
     return "\n".join(rows)
 
 
+def misses(sratio: pd.DataFrame, speed: pd.DataFrame) -> str:
+    """The sets that miss s-ratio 100 % beside those that reach it (levels 1-3): are the misses
+    the slow primitives, which need more of the planner's budget?"""
+    keys = ["robot", "strategy", "broken"]
+    sets = sratio[sratio.level > 0].merge(speed.groupby(keys).speed.mean().reset_index(), on=keys)
+    rows = ["| robot | strategy | sets at 100 % / below | median speed, at 100 % / below | median mean iterations,"
+            " at 100 % / below | Spearman's rho, speed against s-ratio |", "| --- | --- | --- | --- | --- | --- |"]
+    for (robot, strategy), group in sets.groupby(["robot", "strategy"]):
+        hit, miss = group[group.sratio == 100], group[group.sratio < 100]
+        both = len(hit) and len(miss)  # no median of an empty side, no rank correlation of a constant
+        speeds = f"{hit.speed.median():.2f} / {miss.speed.median():.2f}" if both else "-"
+        iterations = f"{hit.mean_iterations.median():.1f} / {miss.mean_iterations.median():.1f}" if both else "-"
+        rho = "{:+.2f} (p = {:.2g})".format(*spearmanr(group.speed, group.sratio)) if both else "-"
+        rows.append(f"| {robot} | {strategy} | {len(hit)} / {len(miss)} | {speeds} | {iterations} | {rho} |")
+    return "\n".join(rows)
+
+
 def cost(trials: pd.DataFrame) -> str:
     base, extra = trials.simulations.sum(), trials.extension_simulations.sum()
     missed = (~trials.success).sum()
@@ -118,6 +137,10 @@ def main(argv=None) -> int:
         for measure in ("success", "speed"):
             print()
             print(paired(rates, differences, measure))
+    if (args.tables / "speed.csv").exists():
+        print()
+        print(misses(pd.read_csv(args.tables / "sratio.csv", dtype={"broken": str}),
+                     pd.read_csv(args.tables / "speed.csv", dtype={"broken": str})))
     if (args.tables / "trials.csv").exists():
         trials = pd.read_csv(args.tables / "trials.csv")
         print(cost(trials))
