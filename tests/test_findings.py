@@ -19,8 +19,11 @@ def evidence_study():
     return findings.load(EVIDENCE, ROOT / "docs/scenarios/seeds", ROOT / "docs/morphology")
 
 
-def test_the_evidence_study_s_findings_are_committed():
-    assert any(args == "docs/evidence" for module, args, _ in blocks.committed(ROOT) if module == "modexp.findings")
+@pytest.mark.parametrize("study", ["docs/evidence", "docs/full"])
+def test_each_published_study_s_findings_are_committed(study):
+    if not (ROOT / study / "summary.csv").is_file():
+        pytest.skip(f"{study} is not published")
+    assert any(args == study for module, args, _ in blocks.committed(ROOT) if module == "modexp.findings")
 
 
 @pytest.mark.parametrize("module, args, table", blocks.committed(ROOT), ids=lambda v: v if " " not in v else None)
