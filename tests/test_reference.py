@@ -48,8 +48,8 @@ def test_check_mode_exits_1_when_stale(tmp_path):
 def test_the_readme_is_short_and_shows_the_pictures():
     readme = (ROOT / "README.md").read_text()
     assert len(readme.splitlines()) <= 150
-    assert "](docs/evidence/fig10.png)" in readme and "](docs/images/plan.gif)" in readme
-    assert (ROOT / "docs/evidence/fig10.png").stat().st_size and (ROOT / "docs/images/plan.gif").stat().st_size
+    assert "](docs/full/fig10.png)" in readme and "](docs/images/plan.gif)" in readme
+    assert (ROOT / "docs/full/fig10.png").stat().st_size and (ROOT / "docs/images/plan.gif").stat().st_size
 
 
 def test_every_link_and_picture_of_the_readme_and_the_docs_leads_to_a_file():
