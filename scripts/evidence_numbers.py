@@ -2,12 +2,14 @@
 
     .venv/bin/python scripts/evidence_numbers.py docs/evidence            # committed tables
     .venv/bin/python scripts/evidence_numbers.py /path/to/results/tables  # with trials.csv: the extension's cost
+    .venv/bin/python scripts/evidence_numbers.py docs/full --sample docs/evidence
 
 Per robot, level and strategy: the share of failure sets at s-ratio 100 % with its 95 % Wilson
 interval over the sets, at K_max and at k_extended; the budget k at which a share first reaches
 more than 70 % (the paper's "more than 70 %" for the Lizard's m, its bar modexp.findings.BARS'); per-run success and the paired
 differences between strategies (rates.csv, paired.csv); the sets that miss 100 % beside those that
-reach it (their primitives' speed and the planner's iterations, speed.csv); and, where trials.csv is there, what
+reach it (their primitives' speed and the planner's iterations, speed.csv); with --sample, whether
+a sampled study's intervals hold the shares on every set; and, where trials.csv is there, what
 the runs past K_max cost in simulations.
 """
 
@@ -107,6 +109,21 @@ def misses(sratio: pd.DataFrame, speed: pd.DataFrame) -> str:
     return "\n".join(rows)
 
 
+def inside(summary: pd.DataFrame, sample: pd.DataFrame) -> str:
+    """Where a sampled study (the evidence study's 8 sets a level) put each share of sets at
+    s-ratio 100 %, against the share on every set: inside its Wilson interval or not."""
+    keys = ["robot", "level", "strategy"]
+    both = summary.merge(sample, on=keys, suffixes=("", "_sample"))
+    both = both[both.sets_sample < both.sets]  # the sampled levels only
+    hit = (both.share_100 >= both.share_100_low_sample) & (both.share_100 <= both.share_100_high_sample)
+    width = (both.share_100_high - both.share_100_low).agg(["min", "max"])
+    width_sample = (both.share_100_high_sample - both.share_100_low_sample).agg(["min", "max"])
+    return (f"- {hit.sum()} of {len(both)} shares at the sampled levels lie inside the sample's 95 % interval"
+            + "".join(f"; outside: {r.robot} {r.level} {r.strategy}" for r in both[~hit].itertuples())
+            + f"; intervals {width['min']:.0f}-{width['max']:.0f} points wide against the sample's"
+            f" {width_sample['min']:.0f}-{width_sample['max']:.0f}")
+
+
 def cost(trials: pd.DataFrame) -> str:
     base, extra = trials.simulations.sum(), trials.extension_simulations.sum()
     missed = (~trials.success).sum()
@@ -119,6 +136,7 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("tables", type=Path, help="folder with summary.csv and budget.csv (and trials.csv)")
     p.add_argument("--k-max", type=int, default=150)
+    p.add_argument("--sample", type=Path, help="a sampled study's tables (docs/evidence): where it put each share")
     args = p.parse_args(argv)
     try:
         summary = pd.read_csv(args.tables / "summary.csv")
@@ -141,6 +159,9 @@ def main(argv=None) -> int:
         print()
         print(misses(pd.read_csv(args.tables / "sratio.csv", dtype={"broken": str}),
                      pd.read_csv(args.tables / "speed.csv", dtype={"broken": str})))
+    if args.sample:
+        print()
+        print(inside(summary, pd.read_csv(args.sample / "summary.csv")))
     if (args.tables / "trials.csv").exists():
         trials = pd.read_csv(args.tables / "trials.csv")
         print(cost(trials))
