@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The chains evidence of issue 35 (docs/REPRODUCTION.md "Primitives that chain"): its three
+# The chains evidence of issue 35 (docs/REPRODUCTION.md "Primitives that chain"): its four
 # scenario files one after another in one work folder, niced below the full study, each through
 # scripts/long_run.sh (logs, plans and resumes in WORKDIR/logs). A file that fails is logged and
 # the next one runs; calling it again resumes.
@@ -10,10 +10,15 @@
 set -u
 src=$(realpath "$1"); work=$2; shift 2; extra=("$@")
 export NICE=${NICE:-19}
-for files in "$work morphology.yaml scenarios/chains.yaml" "$work morphology.yaml scenarios/chains_seeds.yaml" \
-             "${PAPER_WORKDIR:-$work} level1.yaml scenarios/chains_paper.yaml"; do
+here=$(dirname "$(realpath "$0")")
+# chains_full.yaml comes from this checkout: it was narrowed to the failing shapes after f65a77d,
+# the commit the evidence runs from (its rest and chained arms are chains.yaml's, by key)
+for files in "$work morphology.yaml $src/config/scenarios/chains.yaml" \
+             "$work morphology.yaml $src/config/scenarios/chains_seeds.yaml" \
+             "${PAPER_WORKDIR:-$work} level1.yaml $src/config/scenarios/chains_paper.yaml" \
+             "$work morphology.yaml $here/../config/scenarios/chains_full.yaml"; do
   set -- $files
-  "$(dirname "$(realpath "$0")")/long_run.sh" "$src" "$1" scenarios --keep-going \
-      --configfile "$src/config/$2" "$src/config/$3" "${extra[@]}" \
+  "$here/long_run.sh" "$src" "$1" scenarios --keep-going \
+      --configfile "$src/config/$2" "$(realpath "$3")" "${extra[@]}" \
     || { rc=$?; echo "$(date -u +%FT%TZ) $3 failed: rc $rc" >> "$1/logs/resumes.txt"; }
 done

@@ -1,8 +1,9 @@
 """One row per primitives file in a work dir's store: how its learning went (robot, stage, failure
-set, rest or chained, PSO iterations, the first with every swarm's best feasible, the share of the
-first iteration's rollouts that was infeasible, simulations spent, feasible primitives from rest,
-the paper's and the chained cost). For a record of a learning variant whose study was stopped, e.g. chained
-learning's first rule (docs/scenarios/chains/strict_learning.csv, issue 35).
+set, rest or chained, study seed, PSO iterations, the first with every swarm's best feasible, the
+share of the first iteration's rollouts that was infeasible, simulations spent, feasible primitives
+from rest, the paper's and the chained cost). For a record of a learning variant whose study was
+stopped, e.g. chained learning's first rule (docs/scenarios/chains/strict_learning.csv, issue 35),
+or of how many iterations the chained learner ran (docs/scenarios/chains/learning.csv).
 
   .venv/bin/python scripts/learning_table.py /work/chains --out docs/scenarios/chains/strict_learning.csv
 """
@@ -27,6 +28,7 @@ def row(path: Path) -> dict:
     return {"key": path.relative_to(path.parents[3 if learned["kind"] == "predefined" else 4]).parts[0],
             "robot": path.parts[-2] if learned["kind"] == "predefined" else path.parts[-3],
             "kind": learned["kind"], "failure": learned["failure"], "start": learned.get("start", "rest"),
+            "seed": learned.get("seed", {}).get("study"),  # the study seed (chains_seeds.yaml varies it)
             "iterations": len(learned["history"][0]), "simulations": learned["simulations"],
             # the first iteration at which every swarm's best was feasible (a null best: infeasible)
             "first_feasible": next((i + 1 for i, bests in enumerate(zip(*learned["history"]))
@@ -48,7 +50,7 @@ def main(argv=None) -> int:
     if not files:
         print(f"learning_table: no primitives under {args.workdir / 'results/store'}", file=sys.stderr)
         return 1
-    table = pd.DataFrame([row(f) for f in files]).sort_values(["start", "kind", "robot", "failure"])
+    table = pd.DataFrame([row(f) for f in files]).sort_values(["start", "kind", "robot", "failure", "seed"])
     table.to_csv(args.out, index=False, float_format="%.4g")
     print(f"{args.out}: {len(table)} primitives files")
     return 0

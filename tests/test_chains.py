@@ -139,3 +139,28 @@ def test_one_healthy_set_can_show_a_loss_but_never_its_absence():
     same, lost = (chains.paper_rows(pd.DataFrame([row(d, p)]), spread)[0] for d, p in ((0.0, 1.0), (-60.0, 0.0001)))
     assert same["verdict"] == findings.NOT_SHOWN and "never its absence" in same["why"]
     assert lost["verdict"] == findings.NO
+
+
+def test_one_robot_is_judged_by_its_runs():
+    def row(robot, strategy, difference, p):
+        return {"robot": robot, "levels": "0", "measure": "success", "pair": f"chained:{strategy} - rest:{strategy}",
+                "sets": 1, "difference": difference, "low": float("nan"), "high": float("nan"),
+                "wins": int(difference > 0), "losses": int(difference < 0), "ties": int(difference == 0), "p": p,
+                "test": "Fisher's exact test over runs"}
+    paired = pd.DataFrame([row("dog", "r", 85.0, 2.6e-8), row("dog", "m", -10.0, 0.72), row("rand23", "r", -50.0, 4e-4),
+                           row("rand01", "r", 90.0, 1e-9)])  # not one of the explained robots
+    rows = chains.robot_rows(paired)
+    assert [(r["robots"], r["verdict"]) for r in rows] == [("dog", findings.YES), ("dog", findings.NOT_SHOWN),
+                                                           ("rand23", findings.NO)]
+
+
+def test_the_full_budget_is_compared_with_rest_and_with_the_paper_budget():
+    table = summary({"r": lambda robot: 0.0, "m": lambda robot: 0.0}, robots=FAILING)
+    table = table[table.scenario == "rest"]
+    for scenario, value in (("chained", 10.0), (chains.FULL, 70.0)):
+        table = pd.concat([table, table[table.scenario == "rest"].assign(scenario=scenario, mean_sratio=value)])
+    rows = chains.full_rows(table, FAILING)
+    assert [r["claim"].split(" ")[0] for r in rows] == ["Chained", "100", "At"] * 2
+    assert all(r["verdict"] == findings.YES for r in rows)  # +70 and +60 on all 6 shapes, 6 of 6 reach 50 %
+    assert "chained_full:r - chained:r: +60.0" in rows[1]["ours"]
+    assert chains.full_rows(table[table.scenario != chains.FULL], FAILING) == []

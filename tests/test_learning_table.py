@@ -20,6 +20,7 @@ def store(tmp_path: Path) -> Path:
     files = {
         "aaaa/primitives/rand01/predefined.json": {"kind": "predefined", "failure": "none", "simulations": 8004,
                                                     "history": [[1.0, 2.0]] * 4, "infeasible": [0.5, 0.25],
+                                                    "seed": {"study": 2016, "spawn_key": [1, 2]},
                                                     "primitives": [primitive(2.0)] * 4},
         "bbbb/primitives/rand01/taskbased/none.json": {
             "kind": "taskbased", "failure": "none", "start": "chained", "simulations": 1012, "hull_area": None,
@@ -41,11 +42,12 @@ def test_a_row_per_learning_with_its_first_feasible_iteration(tmp_path):
     assert run.returncode == 0, run.stderr
     table = pd.read_csv(out).set_index("kind")
     assert list(table.index) == ["taskbased", "predefined"]  # by start: chained, then rest
-    assert table.loc["predefined", ["key", "robot", "start", "iterations", "first_feasible"]].tolist() == \
-        ["aaaa", "rand01", "rest", 2, 1]
+    assert table.loc["predefined", ["key", "robot", "start", "seed", "iterations", "first_feasible"]].tolist() == \
+        ["aaaa", "rand01", "rest", 2016, 2, 1]
     chained = table.loc["taskbased"]
     assert chained.first_feasible == 3 and chained.infeasible_first == 0.9 and chained.feasible == 1
     assert chained.iterations == 3 and chained.simulations == 1012 and pd.isna(chained.mean_cost)
+    assert pd.isna(chained.seed)  # a file written before the seed was recorded
 
 
 def test_an_empty_store_is_one_clear_error(tmp_path):

@@ -6,7 +6,8 @@ against the paper's rules, judged from the committed scenario comparisons by fin
 It reads FOLDER/summary.csv, the comparison of config/scenarios/chains.yaml (the random shapes,
 the Dog and the S-bot, healthy); FOLDER/seeds/summary.csv, that of chains_seeds.yaml (the shapes
 where both strategies fail, three study seeds); FOLDER/paper/paired.csv, that of
-chains_paper.yaml (the Lizard's and the Quadropod's healthy and level-1 sets); beside them
+chains_paper.yaml (the Lizard's and the Quadropod's healthy and level-1 sets);
+FOLDER/full/summary.csv, that of chains_full.yaml (the failing shapes at 100 iterations); beside them
 docs/morphology/summary.csv (which shapes fail with the paper's rule) and
 docs/scenarios/seeds/spread.csv (the paper robots' learning noise). It prints Markdown: the
 median edge lengths, then one row per target with its verdict.
@@ -31,6 +32,8 @@ from .findings import ALPHA, BARS, NO, NOT_SHOWN, YES, Evidence, _compared, _dif
 STUDY_SEED = 2015
 GOOD = 50.0  # the issue's target: at least MANY of the failing shapes reach this s-ratio
 MANY = 5
+EXPLAINED = ("dog", "rand23")  # every chain feasible, yet r (the Dog) or m (rand23) misses
+FULL = "chained_full"  # chains_full.yaml's chained learner at all 100 PSO iterations
 
 
 def variant(name: str) -> dict:
@@ -112,14 +115,50 @@ def shape_rows(summary: pd.DataFrame, fails: list[str]) -> list[dict]:
     for strategy in ("r", "m"):
         chained = _named(summary, "chained", "pivot", strategy)
         if chained:
-            got = summary[(summary.scenario == chained) & summary.robot.isin(fails) & (summary.strategy == strategy)]
-            good = int((got.mean_sratio >= GOOD).sum())
-            rows.append({"claim": f"At least {MANY} of the {len(fails)} shapes where both fail reach {GOOD:g} % "
-                                  "(the issue's target).", "robots": ", ".join(fails),
-                         "ours": f"{chained}:{strategy}: {good} of {len(got)} shapes"
-                                 f" ({', '.join(f'{r.robot} {r.mean_sratio:.0f}' for r in got.itertuples())})",
-                         "verdict": YES if good >= MANY else NO,
-                         "why": f"{good} {'>=' if good >= MANY else '<'} {MANY}"})
+            rows.append(lifted_row(summary, chained, strategy, fails))
+    return rows
+
+
+def lifted_row(summary: pd.DataFrame, scenario: str, strategy: str, fails: list[str]) -> dict:
+    """The issue's target: at least MANY of the failing shapes reach GOOD with this scenario."""
+    got = summary[(summary.scenario == scenario) & summary.robot.isin(fails) & (summary.strategy == strategy)]
+    good = int((got.mean_sratio >= GOOD).sum())
+    return {"claim": f"At least {MANY} of the {len(fails)} shapes where both fail reach {GOOD:g} % "
+                     "(the issue's target).", "robots": ", ".join(fails),
+            "ours": f"{scenario}:{strategy}: {good} of {len(got)} shapes"
+                    f" ({', '.join(f'{r.robot} {r.mean_sratio:.0f}' for r in got.itertuples())})",
+            "verdict": YES if good >= MANY else NO, "why": f"{good} {'>=' if good >= MANY else '<'} {MANY}"}
+
+
+def robot_rows(paired: pd.DataFrame, robots=EXPLAINED) -> list[dict]:
+    """Chained against rest on the robots whose chains are all feasible and still fail
+    ("The Dog and rand23, explained"): one robot, so Fisher's test over its runs decides."""
+    rows = []
+    for robot in robots:
+        for strategy in ("r", "m"):
+            pair = f"chained:{strategy} - rest:{strategy}"
+            d = paired[(paired.robot == robot) & (paired.measure == "success") & (paired.pair == pair)]
+            if len(d):
+                verdict, why = judge(_compared(d.iloc[0]), 0.0)
+                rows.append({"claim": "Chained learning lifts a robot whose chains are all feasible (pivot test).",
+                             "robots": robot, "ours": f"{pair}: {_difference(d.iloc[0], 1)}",
+                             "verdict": verdict, "why": why})
+    return rows
+
+
+def full_rows(summary: pd.DataFrame, fails: list[str]) -> list[dict]:
+    """chains_full.yaml: the chained learner at all 100 iterations (FULL) on the failing shapes,
+    against rest and against the same learner at the paper's budget (`chained`), paired by shape;
+    and the issue's target again: is a miss at the paper's budget the budget's?"""
+    sets = shapes_per_set(summary)
+    rows = []
+    for strategy in ("r", "m"):
+        if not ((summary.scenario == FULL) & (summary.strategy == strategy)).any():
+            continue
+        for other, claim in (("rest", "Chained at 100 iterations beats rest on the failing shapes."),
+                             ("chained", "100 iterations beat the paper's budget (chained learning, failing shapes).")):
+            rows.append(pair_row(sets, f"{FULL}:{strategy}", f"{other}:{strategy}", morphology.RANDOM, claim))
+        rows.append(lifted_row(summary, FULL, strategy, fails))
     return rows
 
 
@@ -204,6 +243,10 @@ def markdown(folder: Path, morphology_summary: Path, seeds_spread: Path) -> str:
         lines.append(f"| {r.scenario} | {r.strategy} | {r.robots} | {r.n} | {r.edge_start:.2f} | {r.edge_later:.2f}"
                      f" | {r.kept:.0%} |")
     rows = shape_rows(summary, fails)
+    if (folder / "paired.csv").exists():
+        rows += robot_rows(pd.read_csv(folder / "paired.csv", dtype={"levels": str}))
+    if (folder / "full" / "summary.csv").exists():
+        rows += full_rows(pd.read_csv(folder / "full" / "summary.csv"), fails)
     if (folder / "seeds" / "summary.csv").exists():
         rows += seed_rows(pd.read_csv(folder / "seeds" / "summary.csv"))
     if (folder / "paper" / "paired.csv").exists():
@@ -216,7 +259,7 @@ def markdown(folder: Path, morphology_summary: Path, seeds_spread: Path) -> str:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m modexp.chains", description=__doc__.splitlines()[0])
-    p.add_argument("folder", type=Path, help="the chains comparison (docs/scenarios/chains), seeds/ and paper/ in it")
+    p.add_argument("folder", type=Path, help="the chains comparison (docs/scenarios/chains), seeds/, paper/ and full/ in it")
     p.add_argument("--morphology", type=Path, help="the morphology study's summary.csv (default: docs/morphology)")
     p.add_argument("--seeds-spread", type=Path, help="the seeds scenario's spread.csv (default: docs/scenarios/seeds)")
     args = p.parse_args(argv)
