@@ -24,6 +24,7 @@ the wall, up to rrt.k_extended): does the wall stop them?
   python scripts/explain_runs.py /work/dog --robots dog rand23 \\
       --configfile config/morphology.yaml /work/dog/overlay.yaml [--simulate] [--out docs/morphology/explained]
 
+or, for a scenario of a study, `--scenario chained` (docs/scenarios/chains/explained/); it
 prints Markdown tables; --out PREFIX also writes PREFIX_runs.csv and PREFIX_primitives.csv, and
 --rollouts FILE every recorded rollout.
 """
@@ -31,6 +32,7 @@ prints Markdown tables; --out PREFIX also writes PREFIX_runs.csv and PREFIX_prim
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -231,7 +233,7 @@ def markdown(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def main() -> None:
+def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
     ap.add_argument("work", type=Path, help="the study's working directory (results/trials/... under it)")
@@ -239,13 +241,21 @@ def main() -> None:
     ap.add_argument("--strategies", nargs="+", default=["r", "m"])
     ap.add_argument("--broken", default="none")
     ap.add_argument("--configfile", nargs="+", default=[])
+    ap.add_argument("--scenario", help="a scenario of the study (results/scenarios/NAME/), with the settings it "
+                                       "recorded in its study.json (then --configfile is not read)")
     ap.add_argument("--simulate", action="store_true", help="run the planner again, recording its rollouts")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--out", help="also write OUT_runs.csv and OUT_primitives.csv")
     ap.add_argument("--rollouts", help="with --simulate, also write every recorded rollout here (CSV)")
-    args = ap.parse_args()
-    config = load(Path(__file__).resolve().parents[1], *args.configfile)
-    root = f"{args.work}/results/"
+    args = ap.parse_args(argv)
+    if args.scenario:
+        root = f"{args.work}/results/scenarios/{args.scenario}/"
+        if not Path(root, "study.json").is_file():
+            sys.exit(f"explain_runs: {root}: no scenario {args.scenario!r} there (no study.json)")
+        config = read_json(Path(root, "study.json"))["config"]
+    else:
+        config = load(Path(__file__).resolve().parents[1], *args.configfile)
+        root = f"{args.work}/results/"
     wall = config["scene"]["obstacles"][0]
     k_max = config["rrt"]["k_max"]
     at_k_max = {**config, "rrt": {**config["rrt"], "k_extended": k_max}}

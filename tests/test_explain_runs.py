@@ -95,3 +95,11 @@ def test_first_behind_is_the_first_node_past_the_walls_far_face():
     runs = [Run([(0, 0), (9.8, 3.0), (10.6, 2.0), (11.0, 0.0)]), Run([(0, 0), (9.0, 0.0)])]
     first = explain.first_behind(runs, WALL)
     assert first[0] == 2 and np.isnan(first[1])
+
+
+def test_a_scenario_is_explained_with_the_settings_it_ran_with(scenario_study, capsys):
+    explain.main([str(scenario_study), "--robots", "quadropod", "--strategies", "r", "--scenario", "wide"])
+    assert "wall at x 10.0 ± 0.5, y ± 2.0" in capsys.readouterr().out  # wide's wall, not the study's
+    with pytest.raises(SystemExit) as exit_:
+        explain.main([str(scenario_study), "--robots", "quadropod", "--scenario", "none"])
+    assert "no scenario 'none'" in str(exit_.value)
