@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The chains evidence of issue 35 (docs/REPRODUCTION.md "Primitives that chain"): its four
+# The chains evidence of issue 35 (docs/REPRODUCTION.md "Primitives that chain"): its five
 # scenario files one after another in one work folder, niced below the full study, each through
 # scripts/long_run.sh (logs, plans and resumes in WORKDIR/logs). A file that fails is logged and
 # the next one runs; calling it again resumes.
@@ -11,11 +11,13 @@ set -u
 src=$(realpath "$1"); work=$2; shift 2; extra=("$@")
 export NICE=${NICE:-19}
 here=$(dirname "$(realpath "$0")")
-# chains_full.yaml comes from this checkout: it was narrowed to the failing shapes after f65a77d,
-# the commit the evidence runs from (its rest and chained arms are chains.yaml's, by key)
+# chains_explained.yaml and chains_full.yaml come from this checkout: they were written (or, the
+# latter, narrowed to the failing shapes) after f65a77d, the commit the evidence runs from; their
+# seed-2015 rest and chained arms are chains.yaml's, by key
 for files in "$work morphology.yaml $src/config/scenarios/chains.yaml" \
              "$work morphology.yaml $src/config/scenarios/chains_seeds.yaml" \
              "${PAPER_WORKDIR:-$work} level1.yaml $src/config/scenarios/chains_paper.yaml" \
+             "$work morphology.yaml $here/../config/scenarios/chains_explained.yaml" \
              "$work morphology.yaml $here/../config/scenarios/chains_full.yaml"; do
   set -- $files
   "$here/long_run.sh" "$src" "$1" scenarios --keep-going \

@@ -164,3 +164,10 @@ def test_the_full_budget_is_compared_with_rest_and_with_the_paper_budget():
     assert all(r["verdict"] == findings.YES for r in rows)  # +70 and +60 on all 6 shapes, 6 of 6 reach 50 %
     assert "chained_full:r - chained:r: +60.0" in rows[1]["ours"]
     assert chains.full_rows(table[table.scenario != chains.FULL], FAILING) == []
+
+
+def test_one_robot_s_gain_is_judged_against_its_own_seeds():
+    table = seeds_summary({2015: 85, 2016: 70, 2017: 80}, {2015: 0, 2016: 5, 2017: 0})
+    rows = chains.seed_rows(table[table.robot == "rand04"], "rand04")
+    assert [(r["robots"], r["verdict"]) for r in rows] == [("rand04", findings.YES)]
+    assert "(rand04)" in rows[0]["claim"]

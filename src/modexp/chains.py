@@ -7,8 +7,9 @@ It reads FOLDER/summary.csv, the comparison of config/scenarios/chains.yaml (the
 the Dog and the S-bot, healthy); FOLDER/seeds/summary.csv, that of chains_seeds.yaml (the shapes
 where both strategies fail, three study seeds); FOLDER/paper/paired.csv, that of
 chains_paper.yaml (the Lizard's and the Quadropod's healthy and level-1 sets);
-FOLDER/full/summary.csv, that of chains_full.yaml (the failing shapes at 100 iterations); beside them
-docs/morphology/summary.csv (which shapes fail with the paper's rule) and
+FOLDER/explained/seeds/summary.csv, that of chains_explained.yaml (the Dog and rand23, three study
+seeds); FOLDER/full/summary.csv, that of chains_full.yaml (the failing shapes at 100 iterations);
+beside them docs/morphology/summary.csv (which shapes fail with the paper's rule) and
 docs/scenarios/seeds/spread.csv (the paper robots' learning noise). It prints Markdown: the
 median edge lengths, then one row per target with its verdict.
 
@@ -172,10 +173,10 @@ def _named(summary: pd.DataFrame, start: str, test: str, strategy: str) -> str |
     return None
 
 
-def seed_rows(seeds: pd.DataFrame) -> list[dict]:
-    """Per strategy: chained's gain over rest on the failing shapes with each study seed, against
-    the spread of each rule's mean between the seeds (the learning's noise): the gain exceeds
-    the noise when its smallest value over the seeds is above the larger of the two spreads."""
+def seed_rows(seeds: pd.DataFrame, what: str = "the failing shapes") -> list[dict]:
+    """Per strategy: chained's gain over rest on these robots with each study seed, against the
+    spread of each rule's mean between the seeds (the learning's noise): the gain exceeds the
+    noise when its smallest value over the seeds is above the larger of the two spreads."""
     healthy = seeds[seeds.level == 0].assign(**{k: seeds.scenario.map(lambda n, k=k: variant(n)[k])
                                                 for k in ("start", "test", "seed")})
     means = healthy.groupby(["strategy", "start", "seed"]).mean_sratio.mean()
@@ -187,8 +188,8 @@ def seed_rows(seeds: pd.DataFrame) -> list[dict]:
         gain = (chained - rest).dropna()
         noise = max(rest.max() - rest.min(), chained.max() - chained.min())
         verdict = YES if gain.min() > noise else NO if gain.max() < noise else NOT_SHOWN
-        rows.append({"claim": "The gain exceeds the spread between learning seeds (the failing shapes).",
-                     "robots": f"{healthy.robot.nunique()} shapes",
+        rows.append({"claim": f"The gain exceeds the spread between learning seeds ({what}).",
+                     "robots": f"{healthy.robot.nunique()} shapes" if what == "the failing shapes" else what,
                      "ours": f"{strategy}: gain " + ", ".join(f"{s} {g:+.1f}" for s, g in gain.items())
                              + f" points; spread rest {rest.max() - rest.min():.1f}, chained {chained.max() - chained.min():.1f}",
                      "verdict": verdict,
@@ -249,6 +250,10 @@ def markdown(folder: Path, morphology_summary: Path, seeds_spread: Path) -> str:
         rows += full_rows(pd.read_csv(folder / "full" / "summary.csv"), fails)
     if (folder / "seeds" / "summary.csv").exists():
         rows += seed_rows(pd.read_csv(folder / "seeds" / "summary.csv"))
+    if (folder / "explained" / "seeds" / "summary.csv").exists():
+        explained = pd.read_csv(folder / "explained" / "seeds" / "summary.csv")
+        for robot in EXPLAINED:
+            rows += seed_rows(explained[explained.robot == robot], robot)
     if (folder / "paper" / "paired.csv").exists():
         rows += paper_rows(pd.read_csv(folder / "paper" / "paired.csv", dtype={"levels": str}),
                            pd.read_csv(seeds_spread, dtype={"levels": str}))
@@ -259,7 +264,7 @@ def markdown(folder: Path, morphology_summary: Path, seeds_spread: Path) -> str:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m modexp.chains", description=__doc__.splitlines()[0])
-    p.add_argument("folder", type=Path, help="the chains comparison (docs/scenarios/chains), seeds/, paper/ and full/ in it")
+    p.add_argument("folder", type=Path, help="the chains comparison (docs/scenarios/chains), seeds/, paper/, explained/seeds/ and full/ in it")
     p.add_argument("--morphology", type=Path, help="the morphology study's summary.csv (default: docs/morphology)")
     p.add_argument("--seeds-spread", type=Path, help="the seeds scenario's spread.csv (default: docs/scenarios/seeds)")
     args = p.parse_args(argv)
