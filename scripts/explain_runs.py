@@ -47,7 +47,7 @@ from modexp.io import read_json
 from modexp.primitive import Learner, parameters
 from modexp.rrt_mp import grow, k_extended
 from modexp.simulation import DIVERGED, TOUCHED_OBSTACLE, TURNED_OVER, yaw
-from modexp.study import PATHS
+from modexp.study import PATHS, SCENARIO_ROOT
 
 SIDES = ("before", "beside", "behind")
 
@@ -249,7 +249,7 @@ def main(argv=None) -> None:
     ap.add_argument("--rollouts", help="with --simulate, also write every recorded rollout here (CSV)")
     args = ap.parse_args(argv)
     if args.scenario:
-        root = f"{args.work}/results/scenarios/{args.scenario}/"
+        root = f"{args.work}/{SCENARIO_ROOT}{args.scenario}/"
         if not Path(root, "study.json").is_file():
             sys.exit(f"explain_runs: {root}: no scenario {args.scenario!r} there (no study.json)")
         config = read_json(Path(root, "study.json"))["config"]

@@ -173,10 +173,10 @@ def _named(summary: pd.DataFrame, start: str, test: str, strategy: str) -> str |
     return None
 
 
-def seed_rows(seeds: pd.DataFrame, what: str = "the failing shapes") -> list[dict]:
-    """Per strategy: chained's gain over rest on these robots with each study seed, against the
-    spread of each rule's mean between the seeds (the learning's noise): the gain exceeds the
-    noise when its smallest value over the seeds is above the larger of the two spreads."""
+def seed_rows(seeds: pd.DataFrame, robot: str | None = None) -> list[dict]:
+    """Per strategy: chained's gain over rest on the failing shapes (or one robot) with each study
+    seed, against the spread of each rule's mean between the seeds (the learning's noise): the
+    gain exceeds the noise when its smallest value over the seeds is above the larger spread."""
     healthy = seeds[seeds.level == 0].assign(**{k: seeds.scenario.map(lambda n, k=k: variant(n)[k])
                                                 for k in ("start", "test", "seed")})
     means = healthy.groupby(["strategy", "start", "seed"]).mean_sratio.mean()
@@ -188,8 +188,9 @@ def seed_rows(seeds: pd.DataFrame, what: str = "the failing shapes") -> list[dic
         gain = (chained - rest).dropna()
         noise = max(rest.max() - rest.min(), chained.max() - chained.min())
         verdict = YES if gain.min() > noise else NO if gain.max() < noise else NOT_SHOWN
+        what = robot or "the failing shapes"
         rows.append({"claim": f"The gain exceeds the spread between learning seeds ({what}).",
-                     "robots": f"{healthy.robot.nunique()} shapes" if what == "the failing shapes" else what,
+                     "robots": robot or f"{healthy.robot.nunique()} shapes",
                      "ours": f"{strategy}: gain " + ", ".join(f"{s} {g:+.1f}" for s, g in gain.items())
                              + f" points; spread rest {rest.max() - rest.min():.1f}, chained {chained.max() - chained.min():.1f}",
                      "verdict": verdict,
