@@ -1,7 +1,8 @@
 """One row per primitives file in a work dir's store: how its learning went (robot, stage, failure
 set, rest or chained, study seed, PSO iterations, the first with every swarm's best feasible, the
-share of the first iteration's rollouts that was infeasible, simulations spent, feasible primitives
-from rest, the paper's and the chained cost). For a record of a learning variant whose study was
+share of the first iteration's rollouts that was infeasible, the iteration by which the median
+swarm had 95 % of its last best, simulations spent, feasible primitives from rest, the paper's and
+the chained cost). For a record of a learning variant whose study was
 stopped, e.g. chained learning's first rule (docs/scenarios/chains/strict_learning.csv, issue 35),
 or of how many iterations the chained learner ran (docs/scenarios/chains/learning.csv).
 
@@ -19,6 +20,15 @@ import numpy as np
 import pandas as pd
 
 
+def converged_at(history, share=0.95):
+    """The median over swarms of the first iteration whose best is `share` of the swarm's last
+    best: whether a learner that stopped early (chained learning's budget) stopped short. A swarm
+    whose last best is not positive (no progress, or none feasible) has no such iteration."""
+    firsts = [next(i + 1 for i, b in enumerate(bests) if b is not None and b >= share * bests[-1])
+              for bests in history if bests and bests[-1] is not None and bests[-1] > 0]
+    return float(np.median(firsts)) if firsts else None
+
+
 def row(path: Path) -> dict:
     learned = json.loads(path.read_text())
     primitives = learned["primitives"]
@@ -34,6 +44,7 @@ def row(path: Path) -> dict:
             "first_feasible": next((i + 1 for i, bests in enumerate(zip(*learned["history"]))
                                     if all(b is not None for b in bests)), None),
             "infeasible_first": learned["infeasible"][0] if learned.get("infeasible") else None,
+            "converged_at": converged_at(learned["history"]),
             "feasible": sum(bool(p["feasible"]) for p in primitives), "primitives": len(primitives),
             "mean_cost": np.mean(finite(costs)) if finite(costs) else None,
             "mean_chained_cost": np.mean(finite(chained)) if finite(chained) else None,

@@ -1,5 +1,5 @@
 """scripts/learning_table.py on a fake store: a row per primitives file (not the executed ones),
-the first iteration with every swarm's best feasible, and one clear error on an empty store."""
+the first iteration with every swarm's best feasible, the median swarm's convergence, and one clear error on an empty store."""
 
 import json
 import subprocess
@@ -19,12 +19,12 @@ def primitive(cost, feasible=True, chained=None):
 def store(tmp_path: Path) -> Path:
     files = {
         "aaaa/primitives/rand01/predefined.json": {"kind": "predefined", "failure": "none", "simulations": 8004,
-                                                    "history": [[1.0, 2.0]] * 4, "infeasible": [0.5, 0.25],
+                                                    "history": [[1.0, 2.0]] * 3 + [[1.9, 2.0]], "infeasible": [0.5, 0.25],
                                                     "seed": {"study": 2016, "spawn_key": [1, 2]},
                                                     "primitives": [primitive(2.0)] * 4},
         "bbbb/primitives/rand01/taskbased/none.json": {
             "kind": "taskbased", "failure": "none", "start": "chained", "simulations": 1012, "hull_area": None,
-            "history": [[None, None, 3.0], [None, 1.0, 2.0]], "infeasible": [0.9, 0.8, 0.7],
+            "history": [[None, None, 3.0], [None, 1.95, 2.0]], "infeasible": [0.9, 0.8, 0.7],
             "primitives": [primitive(None, False, None), primitive(None, True, None)]},
         "bbbb/primitives/rand01/executed/r/none.json": {"kind": "executed"},  # not a learning's file
     }
@@ -44,7 +44,9 @@ def test_a_row_per_learning_with_its_first_feasible_iteration(tmp_path):
     assert list(table.index) == ["taskbased", "predefined"]  # by start: chained, then rest
     assert table.loc["predefined", ["key", "robot", "start", "seed", "iterations", "first_feasible"]].tolist() == \
         ["aaaa", "rand01", "rest", 2016, 2, 1]
+    assert table.loc["predefined", "converged_at"] == 2  # three swarms at 2, one at 1: the median
     chained = table.loc["taskbased"]
+    assert chained.converged_at == 2.5  # swarms first at 95 % of their last at iterations 3 and 2
     assert chained.first_feasible == 3 and chained.infeasible_first == 0.9 and chained.feasible == 1
     assert chained.iterations == 3 and chained.simulations == 1012 and pd.isna(chained.mean_cost)
     assert pd.isna(chained.seed)  # a file written before the seed was recorded
