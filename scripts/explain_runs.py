@@ -24,7 +24,9 @@ the wall, up to rrt.k_extended): does the wall stop them?
   python scripts/explain_runs.py /work/dog --robots dog rand23 \\
       --configfile config/morphology.yaml /work/dog/overlay.yaml [--simulate] [--out docs/morphology/explained]
 
-or, for a scenario of a study, `--scenario chained` (docs/scenarios/chains/explained/); it
+or, for a scenario of a study, `--scenario chains/chained` (its folder in results/comparisons/; a
+bare name, `--scenario chained`, is a work folder's of the layout before, results/scenarios/, as
+docs/scenarios/chains/explained/ was made); it
 prints Markdown tables; --out PREFIX also writes PREFIX_runs.csv and PREFIX_primitives.csv, and
 --rollouts FILE every recorded rollout.
 """
@@ -47,7 +49,7 @@ from modexp.io import read_json
 from modexp.primitive import Learner, parameters
 from modexp.rrt_mp import grow, k_extended
 from modexp.simulation import DIVERGED, TOUCHED_OBSTACLE, TURNED_OVER, yaw
-from modexp.study import PATHS, SCENARIO_ROOT
+from modexp.study import COMPARISON_ROOT, LEGACY_SCENARIO_ROOT, PATHS
 
 SIDES = ("before", "beside", "behind")
 
@@ -241,15 +243,17 @@ def main(argv=None) -> None:
     ap.add_argument("--strategies", nargs="+", default=["r", "m"])
     ap.add_argument("--broken", default="none")
     ap.add_argument("--configfile", nargs="+", default=[])
-    ap.add_argument("--scenario", help="a scenario of the study (results/scenarios/NAME/), with the settings it "
-                                       "recorded in its study.json (then --configfile is not read)")
+    ap.add_argument("--scenario", metavar="COMPARISON/NAME",
+                    help="a scenario of the study (results/comparisons/COMPARISON/NAME/; a bare NAME: the layout "
+                         "before, results/scenarios/NAME/), with the settings it recorded in its study.json (then "
+                         "--configfile is not read)")
     ap.add_argument("--simulate", action="store_true", help="run the planner again, recording its rollouts")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--out", help="also write OUT_runs.csv and OUT_primitives.csv")
     ap.add_argument("--rollouts", help="with --simulate, also write every recorded rollout here (CSV)")
     args = ap.parse_args(argv)
     if args.scenario:
-        root = f"{args.work}/{SCENARIO_ROOT}{args.scenario}/"
+        root = f"{args.work}/{COMPARISON_ROOT if '/' in args.scenario else LEGACY_SCENARIO_ROOT}{args.scenario}/"
         if not Path(root, "study.json").is_file():
             sys.exit(f"explain_runs: {root}: no scenario {args.scenario!r} there (no study.json)")
         config = read_json(Path(root, "study.json"))["config"]

@@ -2,7 +2,7 @@
 and strategy, the runs that reach the goal by K_max, the sets at s-ratio 100 %, the mean
 iterations, the share of iterations that added nothing, and where the misses ended.
 
-  python scripts/scenario_numbers.py /work/lz/results/scenarios
+  python scripts/scenario_numbers.py /work/lz/results/comparisons/lz
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ def numbers(trials: pd.DataFrame) -> pd.DataFrame:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
-    ap.add_argument("folder", type=Path, help="results/scenarios of a scenario study")
+    ap.add_argument("folder", type=Path, help="a scenario file's comparison folder (results/comparisons/NAME)")
     args = ap.parse_args()
     tables = []
     for path in sorted(args.folder.glob("*/tables/trials.csv")):

@@ -98,8 +98,8 @@ def test_first_behind_is_the_first_node_past_the_walls_far_face():
 
 
 def test_a_scenario_is_explained_with_the_settings_it_ran_with(scenario_study, capsys):
-    explain.main([str(scenario_study), "--robots", "quadropod", "--strategies", "r", "--scenario", "wide"])
+    explain.main([str(scenario_study), "--robots", "quadropod", "--strategies", "r", "--scenario", "three/wide"])
     assert "wall at x 10.0 ± 0.5, y ± 2.0" in capsys.readouterr().out  # wide's wall, not the study's
     with pytest.raises(SystemExit) as exit_:
-        explain.main([str(scenario_study), "--robots", "quadropod", "--scenario", "none"])
-    assert "no scenario 'none'" in str(exit_.value)
+        explain.main([str(scenario_study), "--robots", "quadropod", "--scenario", "three/none"])
+    assert "no scenario 'three/none'" in str(exit_.value)

@@ -166,21 +166,21 @@ def test_scenarios_run_side_by_side_and_share_what_they_do_not_change(smoke_stud
     assert run.returncode == 0, run.stderr[-3000:]
     assert not (LEARNING | {"scene", "evaluate"}) & set(planned(run))
     results = workdir / "results"
-    narrow, wide = results / "scenarios/narrow/tables", results / "scenarios/wide/tables"
+    narrow, wide = results / "comparisons/two/narrow/tables", results / "comparisons/two/wide/tables"
     assert (narrow / "sratio.csv").read_bytes() == (results / "tables/sratio.csv").read_bytes()
     assert (wide / "sratio.csv").is_file()
-    assert (results / "scenarios/narrow/trials/lizard/m/none.csv").resolve() == (results / "trials/lizard/m/none.csv").resolve()
+    assert (results / "comparisons/two/narrow/trials/lizard/m/none.csv").resolve() == (results / "trials/lizard/m/none.csv").resolve()
     compared = results / "comparisons/two"
     summary = pd.read_csv(compared / "summary.csv")
     assert list(summary.columns[:4]) == ["scenario", "robot", "level", "strategy"]
     assert set(summary.scenario) == {"narrow", "wide"} and (compared / "comparison.png").stat().st_size
-    assert (results / "scenarios/wide/figures/fig10.png").stat().st_size
+    assert (results / "comparisons/two/wide/figures/fig10.png").stat().st_size
     paired = pd.read_csv(compared / "paired.csv").set_index(["measure", "pair"])
     assert {"narrow:a - narrow:m", "wide:a - wide:m", "wide:m - narrow:m"} <= set(paired.loc["success"].index)
     spread = pd.read_csv(compared / "spread.csv").set_index(["measure", "compared"])
     assert list(spread.columns[:3]) == ["robot", "levels", "narrow"] and {"a - m", "m"} <= set(spread.loc["success"].index)
     assert (spread.spread == (spread[["narrow", "wide"]].max(axis=1) - spread[["narrow", "wide"]].min(axis=1))).all()
-    report = snakemake(workdir, "scenarios", "--report", "results/scenarios/report.html", overlays=[overlay])
+    report = snakemake(workdir, "scenarios", "--report", "results/comparisons/two/report.html", overlays=[overlay])
     assert report.returncode == 0, report.stderr[-3000:]
-    html = (results / "scenarios/report.html").read_text(errors="ignore")
+    html = (results / "comparisons/two/report.html").read_text(errors="ignore")
     assert "comparison.png" in html and "Scenarios" in html

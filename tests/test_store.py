@@ -41,30 +41,37 @@ def test_a_scenario_overlay_moved_into_the_base_config_plans_no_learning_or_eval
 
 def test_the_study_folder_links_to_the_store(scenario_study):
     results = scenario_study / "results"
-    shown = results / "scenarios/p3wide/primitives/lizard/predefined.json"
+    shown = results / "comparisons/three/p3wide/primitives/lizard/predefined.json"
     assert shown.is_symlink() and shown.resolve().is_relative_to((results / "store").resolve())
     plain = (results / "primitives/lizard/predefined.json").resolve()
-    assert plain == (results / "scenarios/narrow/primitives/lizard/predefined.json").resolve()  # same key, one file
+    assert plain == (results / "comparisons/three/narrow/primitives/lizard/predefined.json").resolve()  # same key, one file
     assert shown.resolve() != plain
-    assert (results / "scenarios/wide/primitives/lizard/predefined.json").resolve() == plain  # a wall learns nothing
-    assert (results / "scenarios/wide/trials/lizard/r/none.csv").resolve() != (results / "trials/lizard/r/none.csv").resolve()
-    scene = (results / "scenarios/wide/scenes/lizard.xml").resolve()
-    assert scene == (results / "scenarios/p3wide/scenes/lizard.xml").resolve() != (results / "scenes/lizard.xml").resolve()
-    assert "results/scenarios/p3wide/primitives/lizard/predefined.json" in \
-        (results / "scenarios/p3wide/stored/predefined.csv").read_text()
+    assert (results / "comparisons/three/wide/primitives/lizard/predefined.json").resolve() == plain  # a wall learns nothing
+    assert (results / "comparisons/three/wide/trials/lizard/r/none.csv").resolve() != (results / "trials/lizard/r/none.csv").resolve()
+    scene = (results / "comparisons/three/wide/scenes/lizard.xml").resolve()
+    assert scene == (results / "comparisons/three/p3wide/scenes/lizard.xml").resolve() != (results / "scenes/lizard.xml").resolve()
+    assert "results/comparisons/three/p3wide/primitives/lizard/predefined.json" in \
+        (results / "comparisons/three/p3wide/stored/predefined.csv").read_text()
 
 
 def test_two_scenario_files_keep_both_comparisons(scenario_study, tmp_path):
+    """Each file's scenarios live in its comparison's folder: `other` names p3wide's overlay
+    `narrow`, and three's narrow is neither overwritten nor re-rendered."""
     workdir = tmp_path / "study"
     shutil.copytree(scenario_study, workdir, symlinks=True)
     first = workdir / "results/comparisons/three"
-    before = {p.name: p.read_bytes() for p in first.glob("*.*")}
-    assert {"summary.csv", "paired.csv", "spread.csv", "comparison.png"} <= set(before)
-    other = scenario_file(tmp_path / "other.yaml", {"narrow": SCENARIOS["narrow"], "p3wide": SCENARIOS["p3wide"]})
+    before = {p.relative_to(first): p.read_bytes() for p in first.rglob("*") if p.is_file()}
+    assert {"summary.csv", "paired.csv", "spread.csv", "comparison.png"} <= {p.name for p in before}
+    other = scenario_file(tmp_path / "other.yaml", {"narrow": SCENARIOS["p3wide"], "wide": SCENARIOS["wide"]})
     run = snakemake(workdir, "scenarios", overlays=[other])
     assert run.returncode == 0, run.stderr[-3000:]
-    assert (workdir / "results/comparisons/other/summary.csv").is_file()
-    assert {p.name: p.read_bytes() for p in first.glob("*.*")} == before
+    assert not {"predefined", "adapted", "taskbased", "evaluate"} & set(planned(run))  # three's keys
+    compared = workdir / "results/comparisons/other"
+    assert (compared / "summary.csv").is_file()
+    assert (compared / "narrow/tables/sratio.csv").read_bytes() == (first / "p3wide/tables/sratio.csv").read_bytes()
+    assert {p.relative_to(first): p.read_bytes() for p in first.rglob("*") if p.is_file()} == before
+    again = snakemake(workdir, "-n", "scenarios", overlays=[scenario_file(tmp_path / "three.yaml", SCENARIOS)])
+    assert again.returncode == 0 and not planned(again), planned(again)
 
 
 def test_forcing_a_stage_reruns_it_and_what_follows(smoke_study):
@@ -160,11 +167,28 @@ def test_two_robots_of_the_same_bytes_share_a_key_and_each_runs_with_a_study_tha
     shutil.copy(ROOT / "config/robots/quadropod.yaml", tmp_path / "twin.yaml")
     plain = cfg.load(ROOT, ROOT / "config/smoke.yaml")
     twin = cfg.load(ROOT, ROOT / "config/smoke.yaml", {"robots": ["twin"], "robot_dir": [str(tmp_path)]})
-    studies = study.Studies({study.PLAIN: plain, "results/scenarios/twin/": twin},
+    twin_root = study.scenario_root("pair", "twin")
+    studies = study.Studies({study.PLAIN: plain, twin_root: twin},
                             {stage.command: code_hash(stage.command) for stage in study.STAGES.values()})
     key = studies.key(study.PLAIN, "predefined", "quadropod")
-    assert studies.key("results/scenarios/twin/", "predefined", "twin") == key  # computed once
+    assert studies.key(twin_root, "predefined", "twin") == key  # computed once
     assert studies.root_of(key, "quadropod") == study.PLAIN
-    assert studies.root_of(key, "twin") == "results/scenarios/twin/"  # the plain study has no twin.yaml
+    assert studies.root_of(key, "twin") == twin_root  # the plain study has no twin.yaml
     with pytest.raises(study.ConfigError, match="no stage of lizard"):
         studies.root_of(key, "lizard")
+
+
+def test_migrate_finds_a_scenario_s_old_files_where_the_layout_before_kept_them():
+    """Before scenarios moved into their comparison's folder, a scenario's study was
+    results/scenarios/{name}/: `migrate` looks for its files there."""
+    from modexp import config as cfg, study
+    from modexp.provenance import code_hash
+
+    plain = cfg.load(ROOT, ROOT / "config/smoke.yaml")
+    p3 = cfg.load(ROOT, ROOT / "config/smoke.yaml", {"pso": {"iterations": 3}})
+    root = study.scenario_root("three", "p3")
+    studies = study.Studies({study.PLAIN: plain, root: p3},
+                            {stage.command: code_hash(stage.command) for stage in study.STAGES.values()})
+    assert root == "results/comparisons/three/p3/"
+    assert studies.legacy_path(root, "predefined", "quadropod") == "results/scenarios/p3/primitives/quadropod/predefined.json"
+    assert studies.legacy_path(root, "scene", "quadropod") == "results/scenes/quadropod.xml"  # the plain study's key

@@ -9,7 +9,7 @@
 # primitives.chained_budget: simulations; docs/scenarios.md). The 100-iteration chained learner
 # (up to 42,020 and 66,020 simulations) is config/scenarios/chains_full.yaml.
 # Run: snakemake scenarios --cores 2 --configfile config/morphology.yaml config/scenarios/chains.yaml
-# Outputs: results/scenarios/{rest,...}/, the comparison results/comparisons/chains/ (docs/scenarios/chains/).
+# Outputs: results/comparisons/chains/{rest,...}/ and the comparison there (docs/scenarios/chains/).
 morphology: {count: 44}
 scenarios:
   rest: &shapes

@@ -4,7 +4,7 @@
 # every evidence set. Does a still beat r with the same optimisation budget? (paired.csv:
 # r200:r - r100:a)
 # Run: snakemake scenarios --cores 2 --configfile config/evidence.yaml config/scenarios/r200.yaml
-# Outputs: results/scenarios/{r100,r200}/ and the comparison (docs/scenarios/r200/).
+# Outputs: results/comparisons/r200/{r100,r200}/ and the comparison there (docs/scenarios/r200/).
 scenarios:
   r100: {}
   r200: {strategies: [r], pso: {iterations: 200}}

@@ -3,8 +3,8 @@
 # sets, strategies r, a and m at the paper's settings (20 runs, K_max 150). Learning never
 # reads the scene, so it runs once for the three scenes; each scene has its own evaluation.
 # Run: snakemake scenarios --cores 2 --configfile config/scenarios/scene.yaml
-# Outputs: results/scenarios/{wall2,wall4,wall6}/, results/scenarios/summary.csv and
-# comparison.png (committed under docs/scenarios/scene/, numbers in docs/REPRODUCTION.md).
+# Outputs: results/comparisons/scene/{wall2,wall4,wall6}/, the comparison's summary.csv and
+# comparison.png there (committed under docs/scenarios/scene/, numbers in docs/REPRODUCTION.md).
 robots: [lizard]
 failures: {levels: [0, 1], sample: null}
 figures: {fig11: {lizard: "3"}}   # a level-1 row, so no set outside the study is learned

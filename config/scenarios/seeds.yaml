@@ -3,7 +3,7 @@
 # and evaluated with three study seeds (the seed drives the PSO and the RRT-MP runs alike).
 # seed2015 is the evidence study's own seed: it shares the evidence study's learning and runs.
 # Run: snakemake scenarios --cores 2 --configfile config/evidence.yaml config/scenarios/seeds.yaml
-# Outputs: results/scenarios/seed{2015,2016,2017}/ and the comparison (docs/scenarios/seeds/).
+# Outputs: results/comparisons/seeds/seed{2015,2016,2017}/ and the comparison there (docs/scenarios/seeds/).
 scenarios:
   seed2015: {robots: [lizard], failures: {levels: [0, 1], sample: null}, figures: {fig11: {lizard: "3"}}}
   seed2016: {seed: 2016, robots: [lizard], failures: {levels: [0, 1], sample: null}, figures: {fig11: {lizard: "3"}}}

@@ -3,7 +3,7 @@
 # duration cpg.tau 1, 2 (the default) and 3 s, on the Lizard healthy and its 14 level-1 sets,
 # r, a and m at the paper's settings. tau changes the learning, so each scenario learns.
 # Run: snakemake scenarios --cores 2 --configfile config/scenarios/steps.yaml
-# Outputs: results/scenarios/{tau1,tau2,tau3}/ and the comparison (docs/scenarios/steps/).
+# Outputs: results/comparisons/steps/{tau1,tau2,tau3}/ and the comparison there (docs/scenarios/steps/).
 robots: [lizard]
 failures: {levels: [0, 1], sample: null}
 figures: {fig11: {lizard: "3"}}

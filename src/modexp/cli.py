@@ -452,10 +452,10 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--names", nargs="+", required=True, help="the scenarios' names, in the same order")
     p.add_argument("--sratio", nargs="+", required=True, help="each scenario's tables/sratio.csv, in the same order")
     p.add_argument("--speed", nargs="+", required=True, help="each scenario's tables/speed.csv, in the same order")
-    p.add_argument("--out", required=True, help="output CSV (results/scenarios/summary.csv)")
-    p.add_argument("--paired", required=True, help="output CSV of the paired comparisons (results/scenarios/paired.csv)")
+    p.add_argument("--out", required=True, help="output CSV (results/comparisons/NAME/summary.csv)")
+    p.add_argument("--paired", required=True, help="output CSV of the paired comparisons (results/comparisons/NAME/paired.csv)")
     p.add_argument("--spread", required=True, help="output CSV of each comparison's spread over the scenarios"
-                   " (results/scenarios/spread.csv)")
+                   " (results/comparisons/NAME/spread.csv)")
     p.add_argument("--figure", required=True, help="output PNG (a PDF is written beside it)")
     p.set_defaults(func=cmd_compare)
     p = sub.add_parser("morphology", help="the morphology study's summary of the healthy robots, and its figure")

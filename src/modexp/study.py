@@ -27,7 +27,8 @@ from .morphology import FOLDER
 PLAIN = "results/"
 STORE = "results/store/"
 KEY_LENGTH = 16  # hex digits of the sha256 that name a key's folder
-SCENARIO_ROOT = "results/scenarios/"
+COMPARISON_ROOT = "results/comparisons/"  # a scenario file's comparison, and its scenarios' folders
+LEGACY_SCENARIO_ROOT = "results/scenarios/"  # where scenarios lived before their comparison's folder (migrate)
 NAME = re.compile(r"[A-Za-z0-9_-]+")
 MODEL_PHYSICS = ("timestep", "integrator", "cone", "friction")  # the model file is the same on either backend
 
@@ -101,10 +102,16 @@ def _version(name: str) -> str | None:
         return None
 
 
-def scenario_configs(config: dict, root: Path, overlays_given: dict) -> dict[str, dict]:
-    """Each study's config by its root: the plain study's (results/), then each scenario's,
-    its overlay merged on the plain one and checked as the plain one is; an error names the
-    scenario and the key."""
+def scenario_root(comparison: str, name: str) -> str:
+    """A scenario's study folder: in its comparison's, so that two scenario files that both name
+    a scenario (e.g. `rest`) keep their tables and figures apart."""
+    return f"{COMPARISON_ROOT}{comparison}/{name}/"
+
+
+def scenario_configs(config: dict, root: Path, overlays_given: dict, comparison: str) -> dict[str, dict]:
+    """Each study's config by its root: the plain study's (results/), then each scenario's
+    (scenario_root), its overlay merged on the plain one and checked as the plain one is; an
+    error names the scenario and the key."""
     studies = {PLAIN: config}
     for name, overlay in (config.get("scenarios") or {}).items():
         where = f"scenarios.{name}"
@@ -114,7 +121,7 @@ def scenario_configs(config: dict, root: Path, overlays_given: dict) -> dict[str
             raise ConfigError(f"{where}: an overlay is a mapping of config sections, not {type(overlay).__name__}")
         if "scenarios" in overlay:
             raise ConfigError(f"{where}.scenarios: a scenario cannot hold scenarios")
-        studies[f"{SCENARIO_ROOT}{name}/"] = overlaid(config, overlay, root, overlays_given, where)
+        studies[scenario_root(comparison, name)] = overlaid(config, overlay, root, overlays_given, where)
     return studies
 
 
@@ -143,7 +150,6 @@ def overlaid(config: dict, overlay: dict, root: Path, overlays_given: dict, wher
 
 
 MORPHOLOGY = "results/morphology/"
-COMPARISON_ROOT = "results/comparisons/"
 
 
 def comparison_name(config: dict, configfiles) -> str:
@@ -259,7 +265,12 @@ class Studies:
         mine = self.key(root, stage, robot, runs)
         holder = next(other for other in self.configs
                       if _has(self.configs[other], robot) and self.key(other, stage, robot, runs) == mine)
-        return PATHS[stage].format(root=holder, robot=robot, broken=broken, strategy=strategy)
+        return PATHS[stage].format(root=legacy_root(holder), robot=robot, broken=broken, strategy=strategy)
+
+
+def legacy_root(root: str) -> str:
+    """A study's folder in the layout before the store: a scenario's was results/scenarios/{name}/."""
+    return f"{LEGACY_SCENARIO_ROOT}{root.split('/')[-2]}/" if root.startswith(COMPARISON_ROOT) else root
 
 
 def view(pairs, out) -> None:

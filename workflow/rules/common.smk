@@ -30,7 +30,8 @@ try:
     # every study's stage keys can read their bytes; rule morphology_robot writes a file when a
     # job reads it, so reading the workflow writes no file.
     GENERATED = morphology.planned(config["morphology"])
-    STUDIES = study.Studies({**study.scenario_configs(config, workflow.basedir, GIVEN),
+    COMPARISON = study.comparison_name(config, workflow.overwrite_configfiles)
+    STUDIES = study.Studies({**study.scenario_configs(config, workflow.basedir, GIVEN, COMPARISON),
                              study.MORPHOLOGY: study.morphology_config(config, workflow.basedir, GIVEN, GENERATED)},
                             {stage.command: code_hash(stage.command, package=PACKAGE) for stage in study.STAGES.values()})
 except ConfigError as err:
@@ -47,7 +48,7 @@ shell.prefix(f'set -euo pipefail; export PATH="{os.path.dirname(sys.executable)}
 STUDY = config["robots"]
 MODELLED = study_robots(config)
 SOFTWARE = study.software(config)
-ROOT = "results/|results/scenarios/[A-Za-z0-9_-]+/|results/morphology/"
+ROOT = "results/|results/comparisons/[A-Za-z0-9_-]+/[A-Za-z0-9_-]+/|results/morphology/"
 
 
 def root_of(wildcards):

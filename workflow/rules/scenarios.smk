@@ -1,10 +1,10 @@
 # Scenarios (config `scenarios`, docs/scenarios.md): each scenario's study up to its tables and
-# figures under results/scenarios/{name}/, every stage output shared with the studies whose
-# inputs to it are equal (study.Studies), then every scenario's summary side by side and their
-# paired comparisons on the same failure sets.
-SCENARIOS = [root for root in STUDIES.configs if root.startswith(study.SCENARIO_ROOT)]
-SCENARIO_NAMES = [root[len(study.SCENARIO_ROOT):-1] for root in SCENARIOS]
-COMPARED = f"{study.COMPARISON_ROOT}{study.comparison_name(config, workflow.overwrite_configfiles)}/"
+# figures under results/comparisons/{comparison}/{name}/, every stage output shared with the
+# studies whose inputs to it are equal (study.Studies), then every scenario's summary side by
+# side and their paired comparisons on the same failure sets, in results/comparisons/{comparison}/.
+COMPARED = f"{study.COMPARISON_ROOT}{COMPARISON}/"
+SCENARIOS = [root for root in STUDIES.configs if root.startswith(COMPARED)]
+SCENARIO_NAMES = [root[len(COMPARED):-1] for root in SCENARIOS]
 
 
 rule compare:

@@ -41,7 +41,7 @@ properties:
   scenarios:
     type: object
     default: {}
-    description: "named variants of the study, each a config overlay (docs/scenarios.md): target `scenarios` runs each under results/scenarios/{name}/, sharing every stage output whose key is equal (results/store/)"
+    description: "named variants of the study, each a config overlay (docs/scenarios.md): target `scenarios` runs each under results/comparisons/{comparison}/{name}/, sharing every stage output whose key is equal (results/store/)"
     propertyNames: {title: scenario}
     additionalProperties: {}
   comparison:
