@@ -97,9 +97,14 @@ def test_first_behind_is_the_first_node_past_the_walls_far_face():
     assert first[0] == 2 and np.isnan(first[1])
 
 
-def test_a_scenario_is_explained_with_the_settings_it_ran_with(scenario_study, capsys):
+def test_a_scenario_is_explained_with_the_settings_it_ran_with(scenario_study, tmp_path, capsys):
     explain.main([str(scenario_study), "--robots", "quadropod", "--strategies", "r", "--scenario", "three/wide"])
     assert "wall at x 10.0 ± 0.5, y ± 2.0" in capsys.readouterr().out  # wide's wall, not the study's
+    old = tmp_path / "results/scenarios/wide"  # a work folder of the layout before comparisons' folders
+    old.parent.mkdir(parents=True)
+    old.symlink_to(scenario_study / "results/comparisons/three/wide", target_is_directory=True)
+    explain.main([str(tmp_path), "--robots", "quadropod", "--strategies", "r", "--scenario", "wide"])
+    assert "wall at x 10.0 ± 0.5, y ± 2.0" in capsys.readouterr().out
     with pytest.raises(SystemExit) as exit_:
         explain.main([str(scenario_study), "--robots", "quadropod", "--scenario", "three/none"])
     assert "no scenario 'three/none'" in str(exit_.value)

@@ -24,7 +24,7 @@ def store(tmp_path: Path) -> Path:
                                                     "primitives": [primitive(2.0)] * 4},
         "bbbb/primitives/rand01/taskbased/none.json": {
             "kind": "taskbased", "failure": "none", "start": "chained", "simulations": 1012, "hull_area": None,
-            "history": [[None, None, 3.0], [None, 1.95, 2.0]], "infeasible": [0.9, 0.8, 0.7],
+            "history": [[None, None, 3.0], [1.0, 1.9, 2.0], [-1.0, -0.5, -0.2]], "infeasible": [0.9, 0.8, 0.7],
             "primitives": [primitive(None, False, None), primitive(None, True, None)]},
         "bbbb/primitives/rand01/executed/r/none.json": {"kind": "executed"},  # not a learning's file
     }
@@ -46,7 +46,7 @@ def test_a_row_per_learning_with_its_first_feasible_iteration(tmp_path):
         ["aaaa", "rand01", "rest", 2016, 2, 1]
     assert table.loc["predefined", "converged_at"] == 2  # three swarms at 2, one at 1: the median
     chained = table.loc["taskbased"]
-    assert chained.converged_at == 2.5  # swarms first at 95 % of their last at iterations 3 and 2
+    assert chained.converged_at == 2.5  # at 95 % of their last at iterations 3 and 2 (1.9: 95 % of 2.0; no progress: none)
     assert chained.first_feasible == 3 and chained.infeasible_first == 0.9 and chained.feasible == 1
     assert chained.iterations == 3 and chained.simulations == 1012 and pd.isna(chained.mean_cost)
     assert pd.isna(chained.seed)  # a file written before the seed was recorded
