@@ -7,6 +7,11 @@ stopped, e.g. chained learning's first rule (docs/scenarios/chains/strict_learni
 or of how many iterations the chained learner ran (docs/scenarios/chains/learning.csv).
 
   .venv/bin/python scripts/learning_table.py /work/chains --out docs/scenarios/chains/strict_learning.csv
+
+`--summary TABLE` prints a table's medians per start, kind and budget (the paper's, or past it:
+chains_full.yaml's), for the numbers docs/REPRODUCTION.md quotes:
+
+  .venv/bin/python scripts/learning_table.py --summary docs/scenarios/chains/learning.csv --seed 2015
 """
 
 from __future__ import annotations
@@ -51,11 +56,39 @@ def row(path: Path) -> dict:
             "hull_area": learned.get("hull_area")}
 
 
+PAPER_BUDGET = 8004  # simulations a set and stage at the paper's 20 x 100 PSO (docs/scenarios.md)
+
+
+def summary(table: pd.DataFrame) -> pd.DataFrame:
+    """Medians per start, kind and budget: how long each learner searched, when its swarms
+    converged, what it spent, and the hull from rest of the task-based sets."""
+    budget = np.where(table.simulations > PAPER_BUDGET, "past the paper's", "the paper's")
+    return table.assign(budget=budget).groupby(["start", "kind", "budget"]).agg(
+        files=("key", "size"), iterations=("iterations", "median"), fewest=("iterations", "min"),
+        most=("iterations", "max"), converged_at=("converged_at", "median"),
+        simulations=("simulations", "median"), least=("simulations", "min"), highest=("simulations", "max"),
+        hull_area=("hull_area", "median")).reset_index()
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("workdir", type=Path)
-    p.add_argument("--out", type=Path, required=True)
+    p.add_argument("workdir", type=Path, nargs="?")
+    p.add_argument("--out", type=Path)
+    p.add_argument("--summary", type=Path, metavar="TABLE", help="print the medians of a table this script wrote")
+    p.add_argument("--seed", type=int, help="with --summary: one study seed's rows")
+    p.add_argument("--robots", nargs="+", help="with --summary: these robots' rows")
     args = p.parse_args(argv)
+    if args.summary:
+        table = pd.read_csv(args.summary)
+        table = table[table.seed == args.seed] if args.seed is not None else table
+        table = table[table.robot.isin(args.robots)] if args.robots else table
+        if table.empty:
+            print(f"learning_table: {args.summary}: no rows for that seed and those robots", file=sys.stderr)
+            return 1
+        print(summary(table).to_markdown(index=False, floatfmt=".6g"))
+        return 0
+    if args.workdir is None or args.out is None:
+        p.error("give a work folder and --out, or --summary TABLE")
     files = sorted((args.workdir / "results" / "store").glob("*/primitives/*/predefined.json"))
     files += sorted((args.workdir / "results" / "store").glob("*/primitives/*/*/*.json"))  # adapted, taskbased
     if not files:

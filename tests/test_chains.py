@@ -152,6 +152,10 @@ def test_one_robot_is_judged_by_its_runs():
     rows = chains.robot_rows(paired)
     assert [(r["robots"], r["verdict"]) for r in rows] == [("dog", findings.YES), ("dog", findings.NOT_SHOWN),
                                                            ("rand23", findings.NO)]
+    full = paired.assign(pair=paired.pair.str.replace("chained:", f"{chains.FULL}:"))
+    assert chains.robot_rows(paired, ["dog"], chains.FULL) == []  # no FULL pair in the table
+    rows = chains.robot_rows(full, ["dog"], chains.FULL)
+    assert [r["verdict"] for r in rows] == [findings.YES, findings.NOT_SHOWN] and "100 iterations" in rows[0]["claim"]
 
 
 def test_the_full_budget_is_compared_with_rest_and_with_the_paper_budget():

@@ -56,3 +56,20 @@ def test_an_empty_store_is_one_clear_error(tmp_path):
     run = subprocess.run([sys.executable, str(SCRIPT), str(tmp_path), "--out", str(tmp_path / "t.csv")],
                          capture_output=True, text=True)
     assert run.returncode == 1 and "no primitives under" in run.stderr and not (tmp_path / "t.csv").exists()
+
+
+def test_the_summary_gives_medians_per_start_kind_and_budget(tmp_path):
+    out = tmp_path / "table.csv"
+    subprocess.run([sys.executable, str(SCRIPT), str(store(tmp_path)), "--out", str(out)], check=True)
+    table = pd.read_csv(out)
+    full = table[table.kind == "taskbased"].assign(simulations=66020, iterations=100)  # chains_full's budget
+    pd.concat([table, full]).to_csv(out, index=False)
+    run = subprocess.run([sys.executable, str(SCRIPT), "--summary", str(out)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    rows = [[cell.strip() for cell in line.split("|")[1:6]] for line in run.stdout.splitlines()[2:]]
+    assert rows == [["chained", "taskbased", "past the paper's", "1", "100"],
+                    ["chained", "taskbased", "the paper's", "1", "3"],
+                    ["rest", "predefined", "the paper's", "1", "2"]]  # 8,004 simulations: the paper's
+    none = subprocess.run([sys.executable, str(SCRIPT), "--summary", str(out), "--seed", "1999"],
+                          capture_output=True, text=True)
+    assert none.returncode == 1 and "no rows" in none.stderr

@@ -131,17 +131,18 @@ def lifted_row(summary: pd.DataFrame, scenario: str, strategy: str, fails: list[
             "verdict": YES if good >= MANY else NO, "why": f"{good} {'>=' if good >= MANY else '<'} {MANY}"}
 
 
-def robot_rows(paired: pd.DataFrame, robots=EXPLAINED) -> list[dict]:
-    """Chained against rest on the robots whose chains are all feasible and still fail
+def robot_rows(paired: pd.DataFrame, robots=EXPLAINED, scenario="chained") -> list[dict]:
+    """Chained (or FULL) against rest on the robots whose chains are all feasible and still fail
     ("The Dog and rand23, explained"): one robot, so Fisher's test over its runs decides."""
+    learning = "Chained learning at 100 iterations" if scenario == FULL else "Chained learning"
     rows = []
     for robot in robots:
         for strategy in ("r", "m"):
-            pair = f"chained:{strategy} - rest:{strategy}"
+            pair = f"{scenario}:{strategy} - rest:{strategy}"
             d = paired[(paired.robot == robot) & (paired.measure == "success") & (paired.pair == pair)]
             if len(d):
                 verdict, why = judge(_compared(d.iloc[0]), 0.0)
-                rows.append({"claim": "Chained learning lifts a robot whose chains are all feasible (pivot test).",
+                rows.append({"claim": f"{learning} lifts a robot whose chains are all feasible (pivot test).",
                              "robots": robot, "ours": f"{pair}: {_difference(d.iloc[0], 1)}",
                              "verdict": verdict, "why": why})
     return rows
@@ -249,6 +250,7 @@ def markdown(folder: Path, morphology_summary: Path, seeds_spread: Path) -> str:
         rows += robot_rows(pd.read_csv(folder / "paired.csv", dtype={"levels": str}))
     if (folder / "full" / "summary.csv").exists():
         rows += full_rows(pd.read_csv(folder / "full" / "summary.csv"), fails)
+        rows += robot_rows(pd.read_csv(folder / "full" / "paired.csv", dtype={"levels": str}), ["dog"], FULL)
     if (folder / "seeds" / "summary.csv").exists():
         rows += seed_rows(pd.read_csv(folder / "seeds" / "summary.csv"))
     if (folder / "explained" / "seeds" / "summary.csv").exists():
