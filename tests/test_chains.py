@@ -128,6 +128,20 @@ def test_it_prints_both_tables(tmp_path, capsys):
     assert chains.main([str(folder)]) == 0
     out = capsys.readouterr().out
     assert "| rest | r | random | 30 | 4.00 | 1.00 | 25% |" in out and "Chained beats rest" in out
+    assert chains.FULL not in out  # no full/ folder: no 100-iteration rows
+    (folder / "full").mkdir()
+    full = summary({"r": lambda r: 0.0, "m": lambda r: 0.0}, robots=FAILING + ["dog"])
+    full = full[full.scenario == "rest"]
+    arms = [full, full.assign(scenario="chained"), full.assign(scenario=chains.FULL, mean_sratio=60.0, edge_later=3.0)]
+    pd.concat(arms).to_csv(folder / "full" / "summary.csv", index=False)
+    pd.DataFrame([{"robot": "dog", "levels": "0", "measure": "success", "pair": f"{chains.FULL}:r - rest:r",
+                   "sets": 1, "difference": 20.0, "low": None, "high": None, "wins": 1, "losses": 0, "ties": 0,
+                   "p": 1e-5, "test": "Fisher's exact test over runs"}]).to_csv(folder / "full" / "paired.csv", index=False)
+    assert chains.main([str(folder)]) == 0
+    out = capsys.readouterr().out
+    assert f"| {chains.FULL} | r | failing | 6 | 4.00 | 3.00 | 75% |" in out
+    assert f"| {chains.FULL} | m | dog | 1 | 4.00 | 3.00 | 75% |" in out
+    assert "100 iterations lifts a robot" in out and "6 of 6 shapes" in out
 
 
 def test_one_healthy_set_can_show_a_loss_but_never_its_absence():

@@ -240,9 +240,13 @@ def markdown(folder: Path, morphology_summary: Path, seeds_spread: Path) -> str:
     generated = sorted(r for r in set(summary.robot) if morphology.is_generated(r))
     groups = {"random": generated, "failing": fails, "held out": [r for r in generated if int(r[4:]) > 24],
               "dog": ["dog"], "sbot": ["sbot"]}
+    table = edges(summary, groups)
+    if (folder / "full" / "summary.csv").exists():  # chains_full.yaml's own arm, on its robots
+        full = pd.read_csv(folder / "full" / "summary.csv")
+        table = pd.concat([table, edges(full[full.scenario == FULL], {"failing": fails, "dog": ["dog"]})])
     lines = ["| scenario | strategy | robots | n | edge from the start | from later nodes | kept |",
              "| --- | --- | --- | --- | --- | --- | --- |"]
-    for r in edges(summary, groups).itertuples():
+    for r in table.itertuples():
         lines.append(f"| {r.scenario} | {r.strategy} | {r.robots} | {r.n} | {r.edge_start:.2f} | {r.edge_later:.2f}"
                      f" | {r.kept:.0%} |")
     rows = shape_rows(summary, fails)
