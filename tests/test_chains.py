@@ -111,6 +111,10 @@ def test_no_loss_on_the_paper_robots_is_judged_against_the_seeds_spread():
     assert rows["chained_ra:a - rest"]["verdict"] == findings.YES  # [-5, 0.5] lies above -9.3
     assert rows["chained_m:m - rest"]["verdict"] == findings.NO  # [-30, -10] lies below -0.7
     assert rows["rest_robot:r - rest"]["verdict"] == findings.NOT_SHOWN
+    assert "same budget" in rows["chained_m:m - rest"]["claim"]
+    full = paired.iloc[[1]].assign(pair=f"{chains.FULL}:m - rest:m", difference=-0.5, low=-0.6, high=0.0)
+    (row,) = chains.paper_rows(full, spread)
+    assert row["verdict"] == findings.YES and "100 iterations" in row["claim"]  # [-0.6, 0] lies above -0.7
 
 
 def test_a_folder_without_the_tables_is_one_clear_error(tmp_path, capsys):

@@ -9,6 +9,7 @@ where both strategies fail, three study seeds); FOLDER/paper/paired.csv, that of
 chains_paper.yaml (the Lizard's and the Quadropod's healthy and level-1 sets);
 FOLDER/explained/seeds/summary.csv, that of chains_explained.yaml (the Dog and rand23, three study
 seeds); FOLDER/full/summary.csv, that of chains_full.yaml (the failing shapes at 100 iterations);
+FOLDER/paper_full/paired.csv, that of chains_paper_full.yaml (the Lizard at 100 iterations);
 beside them docs/morphology/summary.csv (which shapes fail with the paper's rule) and
 docs/scenarios/seeds/spread.csv (the paper robots' learning noise). It prints Markdown: the
 median edge lengths, then one row per target with its verdict.
@@ -216,7 +217,8 @@ def paper_rows(paired: pd.DataFrame, spread: pd.DataFrame) -> list[dict]:
         for d in success[success.pair == pair].itertuples():
             if mine["start"] == "chained" and mine["test"] == theirs["test"]:
                 margin = float(noise.get((str(d.levels), strategy), 0.0))
-                claim = "Nothing lost on the paper's robots beyond the seeds' spread (chained, same budget)."
+                budget = "100 iterations" if x.split(":")[0] == FULL else "same budget"
+                claim = f"Nothing lost on the paper's robots beyond the seeds' spread (chained, {budget})."
                 if pd.isna(d.low):  # one set: Fisher's test over its runs can show a loss, never its absence
                     lost = d.p < ALPHA and d.difference < -margin
                     verdict = NO if lost else NOT_SHOWN
@@ -261,9 +263,10 @@ def markdown(folder: Path, morphology_summary: Path, seeds_spread: Path) -> str:
         explained = pd.read_csv(folder / "explained" / "seeds" / "summary.csv")
         for robot in EXPLAINED:
             rows += seed_rows(explained[explained.robot == robot], robot)
-    if (folder / "paper" / "paired.csv").exists():
-        rows += paper_rows(pd.read_csv(folder / "paper" / "paired.csv", dtype={"levels": str}),
-                           pd.read_csv(seeds_spread, dtype={"levels": str}))
+    for paper in ("paper", "paper_full"):
+        if (folder / paper / "paired.csv").exists():
+            rows += paper_rows(pd.read_csv(folder / paper / "paired.csv", dtype={"levels": str}),
+                               pd.read_csv(seeds_spread, dtype={"levels": str}))
     lines += ["", "| target | robots | ours (95 % interval) | verdict | why |", "| --- | --- | --- | --- | --- |"]
     lines += claim_lines(rows, ["robots", "ours", "verdict", "why"])
     return "\n".join(lines) + "\n"
