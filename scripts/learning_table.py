@@ -56,6 +56,11 @@ def row(path: Path) -> dict:
             "hull_area": learned.get("hull_area")}
 
 
+def level(failure: str) -> int:
+    """A failure set's level, its number of stuck joints, from its name ("none", "3", "3-7")."""
+    return 0 if failure == "none" else failure.count("-") + 1
+
+
 PAPER_BUDGET = 8004  # simulations a set and stage at the paper's 20 x 100 PSO (docs/scenarios.md)
 
 
@@ -77,13 +82,15 @@ def main(argv=None) -> int:
     p.add_argument("--summary", type=Path, metavar="TABLE", help="print the medians of a table this script wrote")
     p.add_argument("--seed", type=int, help="with --summary: one study seed's rows")
     p.add_argument("--robots", nargs="+", help="with --summary: these robots' rows")
+    p.add_argument("--levels", nargs="+", type=int, help="with --summary: failure sets of these levels (0: healthy)")
     args = p.parse_args(argv)
     if args.summary:
-        table = pd.read_csv(args.summary)
+        table = pd.read_csv(args.summary, dtype={"failure": str})
         table = table[table.seed == args.seed] if args.seed is not None else table
         table = table[table.robot.isin(args.robots)] if args.robots else table
+        table = table[table.failure.map(level).isin(args.levels)] if args.levels else table
         if table.empty:
-            print(f"learning_table: {args.summary}: no rows for that seed and those robots", file=sys.stderr)
+            print(f"learning_table: {args.summary}: no rows for that seed, those robots and levels", file=sys.stderr)
             return 1
         print(summary(table).to_markdown(index=False, floatfmt=".6g"))
         return 0

@@ -146,6 +146,20 @@ def test_it_prints_both_tables(tmp_path, capsys):
     assert f"| {chains.FULL} | r | failing | 6 | 4.00 | 3.00 | 75% |" in out
     assert f"| {chains.FULL} | m | dog | 1 | 4.00 | 3.00 | 75% |" in out
     assert "100 iterations lifts a robot" in out and "6 of 6 shapes" in out
+    # paper_full/ holds paper/'s rest and chained arms too (by key): they are judged once, from paper/
+    (tmp_path / "docs" / "scenarios" / "seeds").mkdir()
+    pd.DataFrame([{"robot": "lizard", "levels": "1", "measure": "success", "compared": "m", "spread": 0.7}]).to_csv(
+        tmp_path / "docs" / "scenarios" / "seeds" / "spread.csv", index=False)
+    lizard = {"robot": "lizard", "levels": "1", "measure": "success", "sets": 14, "difference": -20.0, "low": -30.0,
+              "high": -10.0, "wins": 0, "losses": 8, "ties": 6, "p": 0.008, "test": "sign test over sets"}
+    chained, full = {**lizard, "pair": "chained:m - rest:m"}, {**lizard, "pair": f"{chains.FULL}:m - rest:m"}
+    for paper, rows in (("paper", [chained]), ("paper_full", [chained, full])):
+        (folder / paper).mkdir()
+        pd.DataFrame(rows).to_csv(folder / paper / "paired.csv", index=False)
+    assert chains.main([str(folder)]) == 0
+    out = capsys.readouterr().out
+    assert out.count("| lizard level 1 | chained:m - rest:m") == 1
+    assert out.count(f"| lizard level 1 | {chains.FULL}:m - rest:m") == 1
 
 
 def test_one_healthy_set_can_show_a_loss_but_never_its_absence():

@@ -73,3 +73,7 @@ def test_the_summary_gives_medians_per_start_kind_and_budget(tmp_path):
     none = subprocess.run([sys.executable, str(SCRIPT), "--summary", str(out), "--seed", "1999"],
                           capture_output=True, text=True)
     assert none.returncode == 1 and "no rows" in none.stderr
+    pd.concat([table, full.assign(failure="3-7")]).to_csv(out, index=False)  # a level-2 set
+    healthy = subprocess.run([sys.executable, str(SCRIPT), "--summary", str(out), "--levels", "0", "1"],
+                             capture_output=True, text=True)
+    assert healthy.returncode == 0 and "past the paper's" not in healthy.stdout  # the level-2 set left out

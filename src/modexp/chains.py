@@ -263,10 +263,13 @@ def markdown(folder: Path, morphology_summary: Path, seeds_spread: Path) -> str:
         explained = pd.read_csv(folder / "explained" / "seeds" / "summary.csv")
         for robot in EXPLAINED:
             rows += seed_rows(explained[explained.robot == robot], robot)
-    for paper in ("paper", "paper_full"):
+    # paper_full/: its own arm alone, as its rest and chained arms are paper/'s (by key)
+    for paper, arms in (("paper", None), ("paper_full", f"{FULL}:")):
         if (folder / paper / "paired.csv").exists():
-            rows += paper_rows(pd.read_csv(folder / paper / "paired.csv", dtype={"levels": str}),
-                               pd.read_csv(seeds_spread, dtype={"levels": str}))
+            paired = pd.read_csv(folder / paper / "paired.csv", dtype={"levels": str})
+            if arms:
+                paired = paired[paired.pair.str.startswith(arms)]
+            rows += paper_rows(paired, pd.read_csv(seeds_spread, dtype={"levels": str}))
     lines += ["", "| target | robots | ours (95 % interval) | verdict | why |", "| --- | --- | --- | --- | --- |"]
     lines += claim_lines(rows, ["robots", "ours", "verdict", "why"])
     return "\n".join(lines) + "\n"
