@@ -24,6 +24,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from modexp.failure import level
+
 
 def converged_at(history, share=0.95):
     """The median over swarms of the first iteration whose best is `share` of the swarm's last
@@ -54,11 +56,6 @@ def row(path: Path) -> dict:
             "mean_cost": np.mean(finite(costs)) if finite(costs) else None,
             "mean_chained_cost": np.mean(finite(chained)) if finite(chained) else None,
             "hull_area": learned.get("hull_area")}
-
-
-def level(failure: str) -> int:
-    """A failure set's level, its number of stuck joints, from its name ("none", "3", "3-7")."""
-    return 0 if failure == "none" else failure.count("-") + 1
 
 
 PAPER_BUDGET = 8004  # simulations a set and stage at the paper's 20 x 100 PSO (docs/scenarios.md)

@@ -182,7 +182,7 @@ def seed_rows(seeds: pd.DataFrame, robot: str | None = None) -> list[dict]:
     healthy = seeds[seeds.level == 0].assign(**{k: seeds.scenario.map(lambda n, k=k: variant(n)[k])
                                                 for k in ("start", "test", "seed")})
     means = healthy.groupby(["strategy", "start", "seed"]).mean_sratio.mean()
-    rows = []
+    what, rows = robot or "the failing shapes", []
     for strategy in ("r", "m"):
         if strategy not in means.index.get_level_values(0):
             continue
@@ -190,7 +190,6 @@ def seed_rows(seeds: pd.DataFrame, robot: str | None = None) -> list[dict]:
         gain = (chained - rest).dropna()
         noise = max(rest.max() - rest.min(), chained.max() - chained.min())
         verdict = YES if gain.min() > noise else NO if gain.max() < noise else NOT_SHOWN
-        what = robot or "the failing shapes"
         rows.append({"claim": f"The gain exceeds the spread between learning seeds ({what}).",
                      "robots": robot or f"{healthy.robot.nunique()} shapes",
                      "ours": f"{strategy}: gain " + ", ".join(f"{s} {g:+.1f}" for s, g in gain.items())
@@ -243,8 +242,8 @@ def markdown(folder: Path, morphology_summary: Path, seeds_spread: Path) -> str:
     groups = {"random": generated, "failing": fails, "held out": [r for r in generated if int(r[4:]) > 24],
               "dog": ["dog"], "sbot": ["sbot"]}
     table = edges(summary, groups)
-    if (folder / "full" / "summary.csv").exists():  # chains_full.yaml's own arm, on its robots
-        full = pd.read_csv(folder / "full" / "summary.csv")
+    full = pd.read_csv(folder / "full" / "summary.csv") if (folder / "full" / "summary.csv").exists() else None
+    if full is not None:  # chains_full.yaml's own arm, on its robots
         table = pd.concat([table, edges(full[full.scenario == FULL], {"failing": fails, "dog": ["dog"]})])
     lines = ["| scenario | strategy | robots | n | edge from the start | from later nodes | kept |",
              "| --- | --- | --- | --- | --- | --- | --- |"]
@@ -254,8 +253,8 @@ def markdown(folder: Path, morphology_summary: Path, seeds_spread: Path) -> str:
     rows = shape_rows(summary, fails)
     if (folder / "paired.csv").exists():
         rows += robot_rows(pd.read_csv(folder / "paired.csv", dtype={"levels": str}))
-    if (folder / "full" / "summary.csv").exists():
-        rows += full_rows(pd.read_csv(folder / "full" / "summary.csv"), fails)
+    if full is not None:
+        rows += full_rows(full, fails)
         rows += robot_rows(pd.read_csv(folder / "full" / "paired.csv", dtype={"levels": str}), ["dog"], FULL)
     if (folder / "seeds" / "summary.csv").exists():
         rows += seed_rows(pd.read_csv(folder / "seeds" / "summary.csv"))
@@ -264,12 +263,12 @@ def markdown(folder: Path, morphology_summary: Path, seeds_spread: Path) -> str:
         for robot in EXPLAINED:
             rows += seed_rows(explained[explained.robot == robot], robot)
     # paper_full/: its own arm alone, as its rest and chained arms are paper/'s (by key)
-    for paper, arms in (("paper", None), ("paper_full", f"{FULL}:")):
-        if (folder / paper / "paired.csv").exists():
-            paired = pd.read_csv(folder / paper / "paired.csv", dtype={"levels": str})
-            if arms:
-                paired = paired[paired.pair.str.startswith(arms)]
-            rows += paper_rows(paired, pd.read_csv(seeds_spread, dtype={"levels": str}))
+    papers = [(paper, arms) for paper, arms in (("paper", ""), ("paper_full", f"{FULL}:"))
+              if (folder / paper / "paired.csv").exists()]
+    spread = pd.read_csv(seeds_spread, dtype={"levels": str}) if papers else None
+    for paper, arms in papers:
+        paired = pd.read_csv(folder / paper / "paired.csv", dtype={"levels": str})
+        rows += paper_rows(paired[paired.pair.str.startswith(arms)], spread)
     lines += ["", "| target | robots | ours (95 % interval) | verdict | why |", "| --- | --- | --- | --- | --- |"]
     lines += claim_lines(rows, ["robots", "ours", "verdict", "why"])
     return "\n".join(lines) + "\n"
