@@ -5,7 +5,6 @@
 # and docs/morphology.md for the random robots. `videos`
 # (workflow/rules/render.smk) is not part of `all`: it needs an OpenGL backend, and the study must
 # run on a machine without one.
-import json
 import sys
 
 from snakemake.utils import min_version
@@ -17,17 +16,6 @@ sys.path.insert(0, os.path.join(workflow.basedir, "src"))  # the checkout's pack
 configfile: os.path.join(workflow.basedir, "config/config.yaml")
 
 
-# A report describes the study that ran: its config as recorded beside its results
-# (results/study.json), not the config given at report time; the scenarios, the morphology
-# study and the comparison given are kept (each is a study of its own, recorded in its own folder).
-REPORTING = any(arg == "--report" or arg.startswith("--report=") for arg in sys.argv)
-if REPORTING and os.path.exists("results/study.json"):
-    with open("results/study.json") as recorded:
-        given = {key: config[key] for key in ("scenarios", "morphology", "comparison") if key in config}
-        config.clear()
-        config.update(json.load(recorded)["config"], **given)
-
-
 include: "workflow/rules/common.smk"
 
 
@@ -36,6 +24,7 @@ wildcard_constraints:
     key=f"[0-9a-f]{{{study.KEY_LENGTH}}}",
     robot="[a-z0-9_]+",
     broken="none|[0-9]+(-[0-9]+)*",
+    strategy="|".join(KIND),
 
 include: "workflow/rules/model.smk"
 include: "workflow/rules/learn.smk"
@@ -46,6 +35,7 @@ include: "workflow/rules/morphology.smk"
 include: "workflow/rules/realitygap.smk"
 include: "workflow/rules/fig13.smk"
 include: "workflow/rules/render.smk"
+include: "workflow/rules/published.smk"
 
 
 report: "workflow/report/workflow.rst"
@@ -55,8 +45,6 @@ report: "workflow/report/workflow.rst"
 # evaluation stages are worth a job of their own.
 localrules:
     all,
-    view,
-    migrate,
     morphology_robot,
     models,
     model,

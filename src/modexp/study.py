@@ -2,11 +2,14 @@
 the named scenarios of a study, and the outputs scenarios share.
 
 A scenario is the study's config with an overlay merged (config `scenarios`). Each stage of a
-scenario has a key: the hash of the settings it reads, the code it runs, the software that
-runs it and the keys of the stages it reads from (the robot file's bytes for the models). A
-stage's outputs live in the store under their key, results/store/{key}/, so whether a result
-exists depends on what produced it alone, never on the order, names or presence of the
-scenarios; each study's folder shows its stored files as links (`view`, docs/outputs.md).
+scenario has a key: the hash of the settings it reads, its version, the software that runs it
+and the keys of the stages it reads from (the robot file's bytes for the models). A stage's
+version stands for its code: it is bumped when the code changes the stage's bytes, and a test
+(tests/test_stage_bytes.py) fails when bytes move under an unchanged version, so a refactor
+keeps every key and a study of hours stays valid. A stage's outputs live in the store under
+their key, results/store/{key}/, so whether a result exists depends on what produced it alone;
+each study's folder shows its stored files as links, each made by a rule of its own (view_*)
+that reruns when the link no longer points at the key the study computes (docs/store.md).
 """
 
 from __future__ import annotations
@@ -28,7 +31,6 @@ PLAIN = "results/"
 STORE = "results/store/"
 KEY_LENGTH = 16  # hex digits of the sha256 that name a key's folder
 COMPARISON_ROOT = "results/comparisons/"  # a scenario file's comparison, and its scenarios' folders
-LEGACY_SCENARIO_ROOT = "results/scenarios/"  # where scenarios lived before their comparison's folder (migrate)
 NAME = re.compile(r"[A-Za-z0-9_-]+")
 MODEL_PHYSICS = ("timestep", "integrator", "cone", "friction")  # the model file is the same on either backend
 
@@ -36,32 +38,33 @@ MODEL_PHYSICS = ("timestep", "integrator", "cone", "friction")  # the model file
 @dataclass(frozen=True)
 class Stage:
     """What a stage reads of the config: whole sections, and some keys of others (`parts`;
-    `None` for every key of a section but `figure-only` ones), and the CLI command it runs."""
+    `None` for every key of a section but `figure-only` ones)."""
     sections: tuple = ()
     parts: dict = field(default_factory=dict)
-    command: str = ""
     upstream: tuple = ()  # the stages whose outputs it reads ("primitives": the strategy's)
+    version: int = 1  # bumped when the stage's code changes its bytes (tests/test_stage_bytes.py)
 
 
 LEARN = ("seed", "module", "cpg", "pso")
 PREDEFINED = {"physics": ("backend",), "primitives": ("predefined", "virtual_goal", "start", "chained_budget")}  # the task-based keys do not rerun r and a
 STAGES = {
-    "model": Stage(("module", "servo"), {"scene": ("start",), "physics": MODEL_PHYSICS}, "cli:cmd_model"),
+    "model": Stage(("module", "servo"), {"scene": ("start",), "physics": MODEL_PHYSICS}),
     # the robot in the scene, for the planner; learning never reaches the obstacles, so it
     # runs on the model above and a change of the scene reruns no learning
-    "scene": Stage(("module", "servo"), {"scene": ("start", "obstacles"), "physics": MODEL_PHYSICS}, "cli:cmd_model"),
-    "predefined": Stage(LEARN, PREDEFINED, "cli:_learn", ("model",)),
-    "adapted": Stage(LEARN, PREDEFINED, "cli:_learn", ("model", "predefined")),
+    "scene": Stage(("module", "servo"), {"scene": ("start", "obstacles"), "physics": MODEL_PHYSICS}),
+    "predefined": Stage(LEARN, PREDEFINED, ("model",)),
+    "adapted": Stage(LEARN, PREDEFINED, ("model", "predefined")),
     "taskbased": Stage(LEARN, {"physics": ("backend",),
                                "primitives": ("taskbased", "taskbased_learner", "start", "chained_budget")},
-                       "cli:_learn", ("model",)),
+                       ("model",)),
     # rrt: every key but the Fig. 8 examples (adding an example must not rerun every evaluation)
     "evaluate": Stage(("seed", "module", "cpg", "scene"), {"primitives": ("virtual_goal",), "rrt": None,
                                                             "physics": ("backend",)},
-                      "cli:cmd_evaluate", ("scene", "primitives")),
+                      ("scene", "primitives")),
     "execute": Stage(("seed", "module", "cpg"), {"primitives": ("virtual_goal",), "physics": ("backend",)},
-                     "cli:cmd_execute", ("model", "primitives")),
+                     ("model", "primitives")),
 }
+VERSIONS = {name: stage.version for name, stage in STAGES.items()}
 NOT_READ = {"rrt": ("examples",)}
 SIMULATING = ("predefined", "adapted", "taskbased", "evaluate", "execute")
 
@@ -83,7 +86,6 @@ def stage_settings(config: dict, stage: str) -> str:
 # what the simulating stages compute with: the physics, the arrays, the hull of strategy m's cost
 # (scipy) and the model's parts (dm_control's mjcf)
 SOFTWARE = ("mujoco", "numpy", "scipy", "dm_control")
-LEGACY_SOFTWARE = ("mujoco", "numpy")  # what the layout before the store recorded (migrate checks it)
 
 
 def software(config: dict, names=SOFTWARE) -> str:
@@ -198,6 +200,7 @@ PATHS = {
 
 
 RUNS = ("evaluate", "execute")  # stages with a key per strategy
+BESIDE = {"model": ".png", "evaluate": ".json"}  # a second file each of these stages writes
 
 
 def stored(key: str, stage: str, robot: str, broken: str = "none", strategy: str | None = None) -> str:
@@ -205,34 +208,58 @@ def stored(key: str, stage: str, robot: str, broken: str = "none", strategy: str
     return f"{STORE}{key}/" + PATHS[stage].format(root="", robot=robot, broken=broken, strategy=strategy)
 
 
-class Studies:
-    """The plain study and its scenarios, with each stage's key, which names its outputs' place in the store."""
+def shown(root: str, stage: str, robot: str, broken: str = "none", strategy: str | None = None) -> str:
+    """Where a study's folder shows a stage's output (docs/outputs.md); "primitives": the strategy's."""
+    if stage == "primitives":
+        stage, strategy = KIND[strategy], None
+    return PATHS[stage].format(root=root, robot=robot, broken=broken, strategy=strategy)
 
-    def __init__(self, configs: dict[str, dict], code: dict[str, str]):
+
+def beside(path: str, stage: str) -> list[str]:
+    """A stage's files for one output: the path, and the second file it writes, if any."""
+    return [path] + ([str(Path(path).with_suffix(BESIDE[stage]))] if stage in BESIDE else [])
+
+
+KEY_RECORD = "key.json"  # in each key's folder: what the key is the hash of (Studies.parts)
+
+
+class Studies:
+    """The plain study and its scenarios, with each stage's key, which names its outputs' place in the store.
+
+    `versions` and `software` are the stages' versions and the packages' versions the keys are
+    made with: this checkout's and the installed ones, or a published study's (modexp.published)."""
+
+    def __init__(self, configs: dict[str, dict], versions: dict | None = None, software_of=software):
         self.configs = configs
-        self.code = code  # a stage's code hash by its command
-        self._keys: dict = {}
+        self.versions = versions or VERSIONS
+        self.software_of = software_of
+        self._parts: dict = {}
         self._roots: dict = {}  # (key, robot): a study with that robot's stage of that key (any: they compute the same)
 
-    def key(self, root: str, stage: str, robot: str, strategy: str | None = None) -> str:
-        """The hash of all a stage's outputs of one robot depend on (per strategy for the runs)."""
+    def parts(self, root: str, stage: str, robot: str, strategy: str | None = None) -> dict:
+        """What all of a stage's outputs of one robot depend on (per strategy for the runs)."""
         memo = (root, stage, robot, strategy)
-        if memo not in self._keys:
+        if memo not in self._parts:
             config, spec = self.configs[root], STAGES[stage]
-            parts = {"stage": stage, "settings": stage_settings(config, stage), "code": self.code[spec.command]}
+            parts = {"stage": stage, "version": self.versions[stage], "settings": stage_settings(config, stage)}
             if stage in SIMULATING:
-                parts["software"] = software(config)
+                parts["software"] = self.software_of(config)
             if stage in ("model", "scene"):
                 parts["robot"] = digest(robot_path(config, robot))
             for up in spec.upstream:
-                if up == "primitives":
-                    parts[up] = self.key(root, KIND[strategy], robot)
-                else:
-                    parts[up] = self.key(root, up, robot)
-            key = hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()[:KEY_LENGTH]
-            self._keys[memo] = key
-            self._roots.setdefault((key, robot), root)
-        return self._keys[memo]
+                parts[up] = self.key(root, KIND[strategy] if up == "primitives" else up, robot)
+            self._parts[memo] = parts
+            self._roots.setdefault((key_of(parts), robot), root)
+        return self._parts[memo]
+
+    def key(self, root: str, stage: str, robot: str, strategy: str | None = None) -> str:
+        return key_of(self.parts(root, stage, robot, strategy))
+
+    def parts_of(self, key: str) -> dict | None:
+        """The parts of a key this config's studies have computed (None: not one of them)."""
+        if not hasattr(self, "_by_key") or len(self._by_key) != len(self._parts):
+            self._by_key = {key_of(parts): parts for parts in self._parts.values()}
+        return self._by_key.get(key)
 
     def path(self, root: str, stage: str, robot: str, broken: str = "none", strategy: str | None = None) -> str:
         """Where `root`'s study finds a stage's output for a robot (and failure set, strategy): the store."""
@@ -256,87 +283,84 @@ class Studies:
                               " result of another config or code: run with that config to use it)")
         return self._roots[(key, robot)]
 
-    def legacy_path(self, root: str, stage: str, robot: str, broken: str = "none", strategy: str | None = None):
-        """Where the layout before the store kept the output: under the first study (plain first,
-        then the scenarios in the config's order) with the same key; for `migrate` only."""
-        if stage == "primitives":
-            stage, strategy = KIND[strategy], None
-        runs = strategy if stage in RUNS else None
-        mine = self.key(root, stage, robot, runs)
-        holder = next(other for other in self.configs
-                      if _has(self.configs[other], robot) and self.key(other, stage, robot, runs) == mine)
-        return PATHS[stage].format(root=legacy_root(holder), robot=robot, broken=broken, strategy=strategy)
+
+def key_of(parts: dict) -> str:
+    return hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()[:KEY_LENGTH]
 
 
-def legacy_root(root: str) -> str:
-    """A study's folder in the layout before the store: a scenario's was results/scenarios/{name}/."""
-    return f"{LEGACY_SCENARIO_ROOT}{root.split('/')[-2]}/" if root.startswith(COMPARISON_ROOT) else root
+def key_in(path: str) -> str | None:
+    """The key of a store path (results/store/{key}/...), or None."""
+    match = re.search(rf"(?:^|/)store/([0-9a-f]{{{KEY_LENGTH}}})/", path)
+    return match.group(1) if match else None
 
 
-def view(pairs, out) -> None:
+def current(mine: str, target: str) -> bool:
+    """Whether a study folder's file shows `target`: a link to it, or absent (then Snakemake
+    makes it anyway). A link to another key, a dangling one or a plain file (an edit) is not."""
+    import os
+
+    if not os.path.lexists(mine):
+        return True
+    return os.path.islink(mine) and os.readlink(mine) == os.path.relpath(target, os.path.dirname(mine))
+
+
+def view(pairs, records: dict | None = None) -> None:
     """Show stored files in a study's folder: each (path, stored) as a relative link, so the
-    folder can be moved with its store; `out` names them. A plain file of the layout before
-    the store is replaced only when its bytes are the stored ones (else `migrate` first)."""
+    folder can be moved with its store; `records`: each key's parts, written once into its
+    folder (KEY_RECORD) so that a later rerun can say what moved."""
     import os
 
     from .io import write_text
 
     for mine, target in pairs:
         link, target = Path(mine), Path(target)
-        if link.exists() and not link.is_symlink() and link.read_bytes() != target.read_bytes():
-            raise OSError(f"{link}: a result of the layout before the store, not the stored {target};"
-                          " `snakemake migrate` moves such files into the store (docs/running.md)")
         link.parent.mkdir(parents=True, exist_ok=True)
         temporary = link.with_name(f".{link.name}.link")
         temporary.unlink(missing_ok=True)
         temporary.symlink_to(os.path.relpath(target, link.parent))
         temporary.replace(link)
-    write_text(out, "path,stored\n" + "".join(f"{mine},{target}\n" for mine, target in pairs))
+    for key, parts in (records or {}).items():
+        record = Path(STORE, key, KEY_RECORD)
+        if not record.exists():
+            write_text(record, json.dumps(parts, indent=1, sort_keys=True) + "\n")
 
 
-def recorded_params(path: str, metadata: str = ".snakemake/metadata") -> list[str] | None:
-    """The params Snakemake recorded for an output (their reprs), read from its metadata folder
-    as Snakemake 9 lays it out (the path, URL-safe base64, split where a name grows too long)."""
-    record = record_path(path, metadata)
-    return json.loads(record.read_text()).get("params") if record.is_file() else None
+def read_record(key: str, store: str = STORE) -> dict | None:
+    record = Path(store, key, KEY_RECORD)
+    return json.loads(record.read_text()) if record.is_file() else None
 
 
-def record_path(path: str, metadata: str = ".snakemake/metadata") -> Path:
-    """Where Snakemake 9 keeps an output's record (persistence/file.py: the path in URL-safe
-    base64, split into folders where a name would pass the file system's longest)."""
-    import base64
-    import os
-
-    name = base64.urlsafe_b64encode(path.encode()).decode()
-    longest = (os.pathconf(metadata, "PC_NAME_MAX") if Path(metadata).is_dir() else 255) or 255
-    parts = [name[i:i + longest - 1] for i in range(0, len(name), longest - 1)]
-    return Path(metadata, *["@" + part for part in parts[:-1]], parts[-1])
-
-
-def migrate(moves, recorded=recorded_params) -> list[str]:
-    """Move results of the layout before the store to their stored place, recomputing nothing.
-    `moves`: (old, stored, the params the stored job has); an old file moves only when
-    Snakemake's record of it (`recorded(path)`: its params) holds those params, i.e. it was made
-    with the same settings, code and software. Nothing moves if any file is refused."""
-    import shutil
-
-    todo, refused = {}, []  # by the stored file: studies that share a stage name it more than once
-    for old, target, params in moves:
-        old, target = Path(old), Path(target)
-        if target.exists() or target in todo or not old.is_file() or old.is_symlink():
+def moved(old: dict | None, new: dict, old_of=read_record, new_of=read_record) -> list[str]:
+    """What differs between the parts of an old key and a new one, by name: a setting
+    (`rrt.k_max: 8 -> 9`), the stage's version, a package's version, the robot file, or, followed
+    into both keys' parts (`old_of`, `new_of`), an upstream stage's (`predefined: pso.iterations: 2 -> 3`)."""
+    if old is None:
+        return ["the old key has no record of what made it"]
+    changes = []
+    for name in sorted(set(old) | set(new)):
+        before, after = old.get(name), new.get(name)
+        if before == after:
             continue
-        record = recorded(str(old))
-        if record is not None and set(map(repr, params)) <= set(record):
-            todo[target] = old
+        if name in ("settings", "software"):
+            changes += [f"{path}: {a} -> {b}" for path, a, b in _diff(json.loads(before or "{}"), json.loads(after or "{}"))]
+        elif name == "version":
+            changes.append(f"version {before} -> {after}")
+        elif name == "robot":
+            changes.append("the robot file's bytes")
+        elif name in STAGES and before and after and old_of(before) is not None and new_of(after) is not None:
+            changes += [f"{name}: {change}" for change in moved(old_of(before), new_of(after), old_of, new_of)]
         else:
-            refused.append((old, target))
-    if refused:
-        raise ConfigError(f"migrate: {len(refused)} files have no record of being made with this config's settings,"
-                          f" code and software (first: {refused[0][0]}); nothing was moved")
-    for target, old in todo.items():
-        target.parent.mkdir(parents=True, exist_ok=True)
-        shutil.move(old, target)  # keeps its modification time: nothing downstream looks newer
-    return [f"{old} -> {target}" for target, old in todo.items()]
+            changes.append(f"{name}'s key")
+    return changes
+
+
+def _diff(before, after, prefix=""):
+    """(dotted path, before, after) for each leaf that differs between two nested mappings."""
+    if isinstance(before, dict) and isinstance(after, dict):
+        for key in sorted(set(before) | set(after)):
+            yield from _diff(before.get(key), after.get(key), f"{prefix}{key}.")
+    elif before != after:
+        yield prefix[:-1], json.dumps(before), json.dumps(after)
 
 
 def fig13_cases(config: dict) -> list:
@@ -370,11 +394,6 @@ def digest(path) -> str:
     from .robot import robot_bytes
 
     return hashlib.sha256(robot_bytes(path)).hexdigest()[:16]
-
-
-def _has(config: dict, robot: str) -> bool:
-    """Whether a study models the robot: only such a study holds its outputs, in its own folder."""
-    return robot in study_robots(config)
 
 
 # Rollouts of a chained PSO iteration against the paper's (4 primitives, 20 particles: 420 and

@@ -2,10 +2,13 @@
 import functools
 import json
 import sys
+from pathlib import Path
+
+from snakemake.logging import logger
 
 from snakemake.utils import validate
 
-from modexp.config import (SCHEMA, ConfigError, check, follow_robots, resolve_robot_dirs, robot_path, schema_problem,
+from modexp.config import (KIND, SCHEMA, ConfigError, check, follow_robots, resolve_robot_dirs, robot_path, schema_problem,
                            study_robots, study_sets, typed)
 from modexp.provenance import code_hash
 from modexp import morphology, study
@@ -32,8 +35,7 @@ try:
     GENERATED = morphology.planned(config["morphology"])
     COMPARISON = study.comparison_name(config, workflow.overwrite_configfiles)
     STUDIES = study.Studies({**study.scenario_configs(config, workflow.basedir, GIVEN, COMPARISON),
-                             study.MORPHOLOGY: study.morphology_config(config, workflow.basedir, GIVEN, GENERATED)},
-                            {stage.command: code_hash(stage.command, package=PACKAGE) for stage in study.STAGES.values()})
+                             study.MORPHOLOGY: study.morphology_config(config, workflow.basedir, GIVEN, GENERATED)})
 except ConfigError as err:
     raise WorkflowError(f"config: {err}")
 
@@ -45,8 +47,6 @@ shell.prefix(f'set -euo pipefail; export PATH="{os.path.dirname(sys.executable)}
 # `snakemake --lint` asks each rule for a conda environment or container, and that lint is kept on purpose.
 # The software is the project's virtual environment (pyproject.toml and constraints.txt, `make
 # install`); the versions a simulating stage depends on are its `software` param (study.software).
-STUDY = config["robots"]
-MODELLED = study_robots(config)
 SOFTWARE = study.software(config)
 ROOT = "results/|results/comparisons/[A-Za-z0-9_-]+/[A-Za-z0-9_-]+/|results/morphology/"
 
@@ -100,8 +100,8 @@ def settings_of(root, stage):
     return study.stage_settings(STUDIES.configs[root], stage)
 
 
-def stage_code(stage):
-    return STUDIES.code[study.STAGES[stage].command]
+def stage_version(stage):
+    return study.STAGES[stage].version
 
 
 def held(**stages):
@@ -139,26 +139,10 @@ def memory(wildcards, attempt):
 GPU = {"gpu": 1} if config["physics"]["backend"] == "warp" else {}
 
 
-# A run with an executor or a profile named (a cluster: profiles/slurm) asks for each job's
-# resources; a local run ignores the runtime and has no retries. The executor is not known yet
-# when the workflow is read, so the command line tells.
-CLUSTER = bool(os.environ.get("SNAKEMAKE_PROFILE")) or any(
-    arg in ("-e", "--executor", "--profile", "--workflow-profile")
-    or arg.startswith(("--executor=", "--profile=", "--workflow-profile=")) for arg in sys.argv)
-
-
-def grouped(stage):
-    """A heavy stage's job group on a cluster, where profiles/slurm bundles sets into one SLURM
-    job (group-components); none locally, where every job is one set anyway and Snakemake's
-    group jobs only cost the dry run (a group job around each of 3,000 jobs)."""
-    return stage if CLUSTER else None
-
-
 def heavy(stage):
-    """A heavy job's resources: on a cluster functions of the job (the set's runtime, more on a
-    retry), locally plain numbers, which Snakemake evaluates at no cost (3,000 jobs)."""
-    if not CLUSTER:
-        return {"mem_mb": study.memory(1), **GPU}
+    """A heavy job's resources: the set's runtime (a cluster's time limit; a local run ignores
+    it) and memory, each more on a retry. A cluster bundles sets into job groups by its profile
+    (profiles/slurm: `groups`, `group-components`), not by the rules."""
     return {"runtime": runtime(stage), "mem_mb": memory, **GPU}
 
 
@@ -204,7 +188,7 @@ def per_set(root, stage, chosen=None, details=False):
     """Where `root`'s study finds a stage's output of every robot, failure set and strategy (the
     study's strategies, or those `chosen` of them)."""
     chosen = [s for s in strategies(root) if chosen is None or s in chosen]
-    files = [STUDIES.path(root, stage, robot, broken, strategy)
+    files = [study.shown(root, stage, robot, broken, strategy)
              for robot, sets in sets_of(root).items() for broken in sets for strategy in chosen]
     return list(dict.fromkeys(details_of(f) if details else f for f in files))
 
@@ -221,10 +205,10 @@ def caption(name):
 def fig11_inputs(wildcards):
     files = []
     for robot, broken in fig11_rows(wildcards.root).items():
-        files += [STUDIES.path(wildcards.root, "predefined", robot),
-                  STUDIES.path(wildcards.root, "execute", robot, broken, "r"),
-                  STUDIES.path(wildcards.root, "adapted", robot, broken),
-                  STUDIES.path(wildcards.root, "taskbased", robot, broken)]
+        files += [study.shown(wildcards.root, "predefined", robot),
+                  study.shown(wildcards.root, "execute", robot, broken, "r"),
+                  study.shown(wildcards.root, "adapted", robot, broken),
+                  study.shown(wildcards.root, "taskbased", robot, broken)]
     return files
 
 
@@ -234,9 +218,9 @@ def convergence_inputs(wildcards):
     root, files = wildcards.root, []
     for robot, sets in sets_of(root).items():
         failing = [b for b in sets if b != "none"][: STUDIES.configs[root]["figures"]["convergence"]]
-        files += [STUDIES.path(root, "predefined", robot), STUDIES.path(root, "taskbased", robot)]
+        files += [study.shown(root, "predefined", robot), study.shown(root, "taskbased", robot)]
         for broken in failing:
-            files += [STUDIES.path(root, "adapted", robot, broken), STUDIES.path(root, "taskbased", robot, broken)]
+            files += [study.shown(root, "adapted", robot, broken), study.shown(root, "taskbased", robot, broken)]
     return files
 
 
@@ -252,14 +236,14 @@ def study_figures(root):
 
 def healthy_details(wildcards):
     """The evaluation's JSONs of the morphology study's healthy robots, per robot and strategy."""
-    return [details_of(STUDIES.path(wildcards.root, "evaluate", robot, "none", strategy))
+    return [details_of(study.shown(wildcards.root, "evaluate", robot, "none", strategy))
             for robot in of(wildcards)["robots"] for strategy in strategies(wildcards.root)]
 
 
 # A study's folder shows its stored stage outputs where docs/outputs.md says they are, as links
-# into the store, one table a stage naming them ({root}stored/{stage}.csv, rule `view`).
+# into the store, each made by a rule view_{stage} of its own (model.smk), so that every such path
+# is a target and is never stale (docs/store.md).
 VIEWED = ("model", "scene", "predefined", "adapted", "taskbased", "evaluate", "execute")
-BESIDE = {"model": ".png", "evaluate": ".json"}  # a second file each of these stages writes
 
 
 def outputs_of(root, stage):
@@ -273,39 +257,79 @@ def outputs_of(root, stage):
     if stage == "predefined":  # what r plans with and a adapts: a study of m alone learns none
         return [(robot, "none", None) for robot in config_["robots"] if {"r", "a"} & set(chosen)]
     drawn = all_strategies(root)
-    shown_sets = [(robot, broken) for robot in sets for broken in sets[robot]] + (examples(root) if drawn else [])
+    sets_shown = [(robot, broken) for robot in sets for broken in sets[robot]] + (examples(root) if drawn else [])
     if stage in ("adapted", "taskbased"):
         rows = list(fig11_rows(root).items()) if drawn else []
         wanted = {"adapted": "a", "taskbased": "m"}[stage] in chosen
-        return list(dict.fromkeys((robot, broken, None) for robot, broken in shown_sets + rows if wanted))
+        return list(dict.fromkeys((robot, broken, None) for robot, broken in sets_shown + rows if wanted))
     if stage == "evaluate":
-        return list(dict.fromkeys((robot, broken, s) for robot, broken in shown_sets for s in chosen))
+        return list(dict.fromkeys((robot, broken, s) for robot, broken in sets_shown for s in chosen))
     return [(robot, broken, "r") for robot, broken in fig11_rows(root).items() if drawn]
 
 
-def shown(root, stage, where=None):
-    """(the file in the study's folder, where it is stored) for each output of a stage;
-    `where`: another place to take it from (Studies.legacy_path, for `migrate`)."""
-    where = where or STUDIES.path
-    pairs = []
-    for robot, broken, strategy in outputs_of(root, stage):
-        mine = study.PATHS[stage].format(root=root, robot=robot, broken=broken, strategy=strategy)
-        other = where(root, stage, robot, broken, strategy)
-        pairs.append((mine, other))
-        if stage in BESIDE:
-            pairs.append(tuple(os.path.splitext(p)[0] + BESIDE[stage] for p in (mine, other)))
-    return list(dict.fromkeys(pairs))
-
-
-def legacy_params(root, stage):
-    """What a stage's job of the layout before the store recorded as its params, for this config."""
-    config_ = STUDIES.configs[root]
-    params = [study.stage_settings(config_, stage), stage_code(stage)]
-    return params + ([study.software(config_, study.LEGACY_SOFTWARE)] if stage in study.SIMULATING else [])
-
-
 def views(root, stages=VIEWED):
-    return [f"{root}stored/{stage}.csv" for stage in stages]
+    """The files a study's folder shows of its stored stages (both files of a model or a trials file)."""
+    return [path for stage in stages for robot, broken, strategy in outputs_of(root, stage)
+            for path in study.beside(study.shown(root, stage, robot, broken, strategy), stage)]
+
+
+# A view that shows another key than the study computes (a link to another key, an edited file)
+# reads a marker written when the workflow is read, newer than the view: so it reruns with or
+# without Snakemake's records. Not a missing input: Snakemake does not remake a missing input
+# whose reader's outputs exist unless its records say the inputs changed. The view job deletes it.
+STALE = "results/.stale/"
+EXPLAINED = set()
+
+
+def view_pairs(stage, wildcards):
+    """(the file in the study's folder, where the study stores it) for a view job's files."""
+    root, robot, broken, strategy = wildcards.root, wildcards.robot, wildcards.get("broken", "none"), wildcards.get("strategy")
+    if root not in STUDIES.configs:
+        raise WorkflowError(f"{root}: not a folder of this config's studies (results/, its scenarios', results/morphology/)")
+    mine = study.beside(study.shown(root, stage, robot, broken, strategy), stage)
+    return list(zip(mine, study.beside(STUDIES.path(root, stage, robot, broken, strategy), stage)))
+
+
+def view_inputs(stage):
+    """A view job's inputs: the stored files; and, where a file shows something else than what the
+    study computes (a link to another key, an edited file), a marker that makes it rerun, with
+    one line saying what moved."""
+    def inputs(wildcards):
+        pairs = view_pairs(stage, wildcards)
+        files = [target for _, target in pairs]
+        stale = [mine for mine, target in pairs if not study.current(mine, target)]
+        if stale:
+            explain(stage, stale[0], pairs[0][1])
+            for mine in stale:
+                marker = Path(STALE + mine)
+                marker.parent.mkdir(parents=True, exist_ok=True)
+                marker.touch()
+                files.append(str(marker))
+        return files
+    return inputs
+
+
+def explain(stage, mine, target):
+    """Say once per old and new key why a study's files of a stage no longer show what it computes."""
+    old = study.key_in(os.readlink(mine)) if os.path.islink(mine) else None
+    new = study.key_in(target)
+    if (old, new) in EXPLAINED:
+        return
+    EXPLAINED.add((old, new))
+    where = os.path.dirname(mine) + "/"
+    if old is None:
+        why = "an edited file, not a link into the store"
+    else:
+        why = "; ".join(study.moved(study.read_record(old), STUDIES.parts_of(new) or {}, new_of=STUDIES.parts_of)) \
+            or "the same parts"
+        why = f"key {old} -> {new}: {why}"
+    logger.info(f"{stage} in {where}: {why}")
+
+
+def key_records(pairs):
+    """Each stored file's key with its parts, for its folder's record (study.KEY_RECORD)."""
+    keys = {study.key_in(target) for _, target in pairs}
+    return {key: STUDIES.parts_of(key) for key in keys if STUDIES.parts_of(key) is not None}
 
 
 # The report: each study's entries under a subcategory of their own, labelled with the study

@@ -12,13 +12,11 @@ rule evaluate:
         strategy="r|a|m",
     params:
         settings=stage_settings("evaluate"),
-        code=stage_code("evaluate"),
+        version=stage_version("evaluate"),
         software=SOFTWARE,
     threads: config["threads"]
     resources:
         **heavy("evaluate"),
-    group:
-        grouped("evaluate")
     log:
         "results/store/{key}/logs/evaluate/{robot}/{strategy}/{broken}.log",
     benchmark:
@@ -38,7 +36,7 @@ rule execute:
         strategy="r|a|m",
     params:
         settings=stage_settings("execute"),
-        code=stage_code("execute"),
+        version=stage_version("execute"),
         software=SOFTWARE,
     log:
         "results/store/{key}/logs/execute/{robot}/{strategy}/{broken}.log",

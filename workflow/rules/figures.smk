@@ -66,7 +66,7 @@ rule fig07:
 
 rule fig08:
     input:
-        lambda w: [details_of(STUDIES.path(w.root, "evaluate", w.robot, w.broken, s)) for s in ("r", "a", "m")],
+        lambda w: [details_of(study.shown(w.root, "evaluate", w.robot, w.broken, s)) for s in ("r", "a", "m")],
     output:
         png=study_report("{root}figures/fig08_{robot}_{broken}.png", "fig08", "Figures"),
         pdf="{root}figures/fig08_{robot}_{broken}.pdf",

@@ -10,7 +10,7 @@ rule predefined:
         "results/store/{key}/primitives/{robot}/predefined.json",
     params:
         settings=stage_settings("predefined"),
-        code=stage_code("predefined"),
+        version=stage_version("predefined"),
         software=SOFTWARE,
     threads: config["threads"]
     resources:
@@ -31,13 +31,11 @@ rule adapted:
         "results/store/{key}/primitives/{robot}/adapted/{broken}.json",
     params:
         settings=stage_settings("adapted"),
-        code=stage_code("adapted"),
+        version=stage_version("adapted"),
         software=SOFTWARE,
     threads: config["threads"]
     resources:
         **heavy("adapted"),
-    group:
-        grouped("adapted")
     log:
         "results/store/{key}/logs/adapted/{robot}/{broken}.log",
     benchmark:
@@ -54,13 +52,11 @@ rule taskbased:
         "results/store/{key}/primitives/{robot}/taskbased/{broken}.json",
     params:
         settings=stage_settings("taskbased"),
-        code=stage_code("taskbased"),
+        version=stage_version("taskbased"),
         software=SOFTWARE,
     threads: config["threads"]
     resources:
         **heavy("taskbased"),
-    group:
-        grouped("taskbased")
     log:
         "results/store/{key}/logs/taskbased/{robot}/{broken}.log",
     benchmark:

@@ -11,7 +11,7 @@ rule model:
     params:
         **ROBOT_FILE,
         settings=stage_settings("model"),
-        code=stage_code("model"),
+        version=stage_version("model"),
     log:
         "results/store/{key}/logs/model/{robot}.log",
     shell:
@@ -27,7 +27,7 @@ rule scene:
     params:
         **ROBOT_FILE,
         settings=stage_settings("scene"),
-        code=stage_code("scene"),
+        version=stage_version("scene"),
     log:
         "results/store/{key}/logs/scene/{robot}.log",
     shell:
@@ -39,28 +39,27 @@ rule models:
         views(study.PLAIN, ("model", "scene")),
 
 
-rule view:
-    """A study's stored outputs of one stage shown in its folder, as links into the store."""
-    input:
-        lambda w: [stored for _, stored in shown(w.root, w.stage)],
-    output:
-        "{root}stored/{stage}.csv",
-    wildcard_constraints:
-        stage="|".join(VIEWED),
-    log:
-        "{root}logs/view/{stage}.log",
-    run:
-        study.view(shown(wildcards.root, wildcards.stage), output[0])
+# The study folder's views of the stored stages, one rule a stage, so that any of its files can
+# be named on the command line; a view reruns when its stored file is newer or, by a marker
+# (view_inputs), when it shows another key than the study computes (docs/store.md).
+def view_rule(stage):
+    outputs = study.beside(study.PATHS[stage], stage)
+
+    rule:
+        name:
+            f"view_{stage}"
+        input:
+            view_inputs(stage),
+        output:
+            outputs,
+        localrule: True
+        run:
+            pairs = view_pairs(stage, wildcards)
+            study.view(pairs, key_records(pairs))
+            for marker in input:
+                if marker.startswith(STALE):
+                    os.remove(marker)
 
 
-rule migrate:
-    """A study finished in the layout before the store (results under the first study that
-    needed them), moved into the store once, recomputing nothing (docs/running.md); a later
-    run links each study's folder to it."""
-    log:
-        "results/logs/migrate.log",
-    run:
-        moves = [(old, new, legacy_params(root, stage)) for root in STUDIES.configs for stage in VIEWED
-                 for (_, new), (_, old) in zip(shown(root, stage), shown(root, stage, STUDIES.legacy_path))]
-        moved = study.migrate(moves)
-        print(f"migrate: moved {len(moved)} files into {study.STORE}", *moved, sep="\n")
+for stage in VIEWED:
+    view_rule(stage)

@@ -1,0 +1,131 @@
+"""A published study (published/{name}/) restored into a study folder, so that a user starts
+from its finished stages instead of recomputing them.
+
+The archive holds the study folder as it ran: its store, its views' tables (results/stored/*.csv
+at the commit it ran, which say which key holds which stage of the plain study), its recorded
+config and software (results/study.json) and the versions of the stages it ran with
+(`STAGES.json` beside the parts). Each stored stage is adopted under the key this checkout
+computes for it only when the key the archive's config, software and stage versions give is
+that same key: so an adopted file is, by the stage-version rule (modexp.study), the one this
+code would compute, and a stage whose version, settings or software moved is left for
+Snakemake to compute, named in the record with what moved.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import re
+import shutil
+import tarfile
+import time
+from pathlib import Path
+
+from . import study
+from .config import ConfigError, robot_path
+
+RECORD = "results/published/{name}.json"  # what a restore adopted and left, in the study folder
+VERSIONS = "STAGES.json"  # beside the parts: the stage versions the archive's stages ran with
+
+
+def _pattern(stage: str) -> re.Pattern:
+    """A study-folder path of the plain study's stage, its wildcards as groups."""
+    template = re.escape(study.PATHS[stage].format(root=study.PLAIN, robot="{robot}", broken="{broken}",
+                                                   strategy="{strategy}"))
+    for name in ("robot", "broken", "strategy"):
+        template = template.replace(re.escape("{" + name + "}"), f"(?P<{name}>[^/]+)")
+    return re.compile(template + "$")
+
+
+def archived_views(staged: Path) -> list[tuple[str, str, str | None, str]]:
+    """(stage, robot, strategy, old key) for each stored stage the archived plain study showed."""
+    found = {}
+    for stage in study.STAGES:
+        table = staged / "results/stored" / f"{stage}.csv"
+        if not table.is_file():
+            continue
+        pattern = _pattern(stage)
+        with table.open() as rows:
+            for row in csv.DictReader(rows):
+                match = pattern.match(row["path"])
+                if match:
+                    strategy = match.groupdict().get("strategy") if stage in study.RUNS else None
+                    found[(stage, match["robot"], strategy)] = study.key_in(row["stored"])
+    return [(stage, robot, strategy, key) for (stage, robot, strategy), key in found.items()]
+
+
+def unpack(folder: Path, staged: Path) -> None:
+    """Every part of the archive into `staged`, each file checked against the manifest's sha256."""
+    import hashlib
+
+    manifest = {}
+    with (folder / "MANIFEST.tsv").open() as rows:
+        for row in csv.DictReader(rows, delimiter="\t"):
+            manifest[row["path"]] = row["sha256"]
+    for part in sorted(folder.glob("part*.tar.xz")):
+        with tarfile.open(part) as tar:
+            tar.extractall(staged, filter="tar")
+    for path, expected in manifest.items():
+        file = staged / path
+        data = ("link:" + os.readlink(file)).encode() if file.is_symlink() else file.read_bytes()
+        if hashlib.sha256(data).hexdigest() != expected:
+            raise ConfigError(f"{folder}: {path} does not match MANIFEST.tsv (a damaged archive)")
+
+
+def restore(folder: Path, workdir: Path, config: dict, name: str, schema: Path) -> dict:
+    """Adopt the archive's stored stages of the plain study into `workdir`'s store under this
+    checkout's keys for `config`; returns (and writes, RECORD) what was adopted and what was left.
+    The archive's robot files are this checkout's where their bytes are those it ran with
+    (`robots` in STAGES.json); a robot whose file changed has none of its stages adopted."""
+    folder, workdir = Path(folder), Path(workdir)
+    if not (folder / "MANIFEST.tsv").is_file():
+        raise ConfigError(f"{folder}: not a published study (no MANIFEST.tsv)")
+    staged = workdir / "results/.published" / name
+    shutil.rmtree(staged, ignore_errors=True)
+    try:
+        unpack(folder, staged)
+        recorded = json.loads((staged / "results/study.json").read_text())
+        software = json.dumps(recorded["software"], sort_keys=True)
+        stages = json.loads((folder / VERSIONS).read_text())
+        versions = stages["versions"]
+        archived_config = _validated({**recorded["config"], "robot_dir": config["robot_dir"]}, schema)
+        archived = study.Studies({study.PLAIN: archived_config}, versions, lambda _: software)
+        current = study.Studies({study.PLAIN: config})
+        adopted, left, now = [], [], time.time()
+        for stage, robot, strategy, old in archived_views(staged):
+            then, key = archived.key(study.PLAIN, stage, robot, strategy), current.key(study.PLAIN, stage, robot, strategy)
+            entry = {"stage": stage, "robot": robot, "strategy": strategy, "key": key}
+            if study.digest(robot_path(config, robot)) != stages["robots"].get(robot):
+                left.append({**entry, "moved": ["the robot file's bytes"]})
+                continue
+            if then != key:
+                left.append({**entry, "moved": study.moved(archived.parts_of(then), current.parts_of(key),
+                                                           archived.parts_of, current.parts_of)})
+                continue
+            target = workdir / study.STORE / key
+            if not target.exists():
+                shutil.move(staged / study.STORE / old, target)
+                (target / study.KEY_RECORD).write_text(json.dumps(current.parts_of(key), indent=1, sort_keys=True) + "\n")
+            adopted.append({**entry, "files": sum(1 for f in target.rglob("*") if f.is_file())})
+        for entry in adopted:  # one time for all: no stored file looks newer than one made from it
+            for file in (workdir / study.STORE / entry["key"]).rglob("*"):
+                os.utime(file, (now, now))
+    finally:
+        shutil.rmtree(workdir / "results/.published", ignore_errors=True)
+    commit = (folder / "COMMIT").read_text().strip() if (folder / "COMMIT").is_file() else None
+    result = {"archive": str(folder), "commit": commit, "versions": versions, "adopted": adopted, "left": left}
+    record = workdir / RECORD.format(name=name)
+    record.parent.mkdir(parents=True, exist_ok=True)
+    record.write_text(json.dumps(result, indent=1) + "\n")
+    return result
+
+
+def _validated(config: dict, schema: Path) -> dict:
+    """The archived config with this checkout's defaults filled in for keys added since."""
+    from snakemake.utils import validate
+
+    config = json.loads(json.dumps(config))
+    config.setdefault("threads", 1)
+    validate(config, str(schema))
+    return config
