@@ -1,9 +1,9 @@
-"""Keep a long run's finished work where a lost machine cannot take it (issues 33 and 35).
+"""Pack a long run's finished work into the repository, in parts (docs/maintainers.md).
 
-A machine is not always kept between sessions, and a long run's work folder lives only there:
-twice the full study started again from nothing. Every stage output in the store
-(`results/store/{key}/...`) is named by the hash of what produced it (settings, code, software,
-its inputs' keys), so a finished one is valid for any later run of the same commit. `save`
+A long run's work folder lives on one machine; its parts in the repository outlive it, and the
+finished study's parts are what users restore (published/, modexp.published). Every stage output
+in the store (`results/store/{key}/...`) is named by the hash of what produced it (settings,
+stage version, software, its inputs' keys), so a finished one is valid for any later run of the same commit. `save`
 packs the work folder's files that are finished and not yet saved, or changed since, into a new
 part `DIR/partNN.tar.xz` and lists them in `DIR/MANIFEST.tsv` (path, sha256, part), to be
 committed. `restore` unpacks every part into a work folder the machine lost, checks each file's
@@ -16,8 +16,8 @@ Finished: a file under `results/` or the run's `logs/` that Snakemake has not ma
 with a dot, modexp.io's atomic writes). A log still being written is saved as it is and saved
 again by a later `save` once it has changed; `restore` takes each file's last saved version.
 
-  .venv/bin/python scripts/checkpoint.py save /work/full checkpoints/full --source /work/full-src
-  .venv/bin/python scripts/checkpoint.py restore checkpoints/full /work/full --source /work/full-src
+  .venv/bin/python scripts/checkpoint.py save /work/full published/full --source /work/full-src
+  .venv/bin/python scripts/checkpoint.py restore published/full /work/full --source /work/full-src
 
 The folder's COMMIT names the commit the run came from (its worktree must be clean): the files
 outside the store (tables, figures, the run's logs) are not keyed, so a checkpoint serves one

@@ -88,3 +88,29 @@ def test_a_restored_smoke_study_plans_nothing_computed(smoke_study, tmp_path):
     checkpoint.restore(tmp_path / "checkpoint", lost, source)
     assert not (lost / ".snakemake").exists()
     plans_nothing_computed(lost, target="all")
+
+
+def test_a_published_smoke_study_is_adopted_under_this_checkout_s_keys(smoke_study, tmp_path):
+    """The rule `published` on an archive of the smoke study (packed as published/full is):
+    every stored stage adopted; then nothing learned or evaluated. An archive whose stage
+    version differs has that stage and what reads it left to compute, named with what moved."""
+    import json
+
+    from modexp import published, study
+    from modexp.config import load, robot_path
+
+    source, _ = source_repo(tmp_path)
+    archive = tmp_path / "published/smoke"
+    checkpoint.save(smoke_study, archive, source)
+    config = load(ROOT, ROOT / "config/smoke.yaml")
+    digests = {robot: study.digest(robot_path(config, robot)) for robot in ("lizard", "quadropod", "dog", "sbot")}
+    (archive / published.VERSIONS).write_text(json.dumps({"versions": study.VERSIONS, "robots": digests}))
+    done = published.restore(archive, tmp_path / "new", config, "smoke", ROOT / "workflow/schemas/config.schema.yaml")
+    assert not done["left"] and {e["stage"] for e in done["adopted"]} == {*study.STAGES, "realitygap", "fig13"}, done
+    plans_nothing_computed(tmp_path / "new", target="all")
+    (archive / published.VERSIONS).write_text(json.dumps({"versions": {**study.VERSIONS, "adapted": 0},
+                                                          "robots": digests}))
+    again = published.restore(archive, tmp_path / "other", config, "smoke", ROOT / "workflow/schemas/config.schema.yaml")
+    left = {(e["stage"], e["strategy"]) for e in again["left"]}
+    assert left == {("adapted", None), ("evaluate", "a")}, again["left"]
+    assert all(any(m.endswith("version 0 -> 1") for m in e["moved"]) for e in again["left"]), again["left"]

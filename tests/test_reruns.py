@@ -65,7 +65,8 @@ def test_an_unused_function_in_the_cli_or_the_figures_reruns_no_learning_or_eval
     assert not (LEARNING | {"evaluate", "execute"}) & set(jobs), jobs
 
 
-def test_a_change_to_the_planner_code_reruns_the_evaluation_and_no_learning(smoke_study, tmp_path):
+def test_a_change_to_the_planner_code_keeps_every_key(smoke_study, tmp_path):
+    """Keys follow the stages' versions, not their source (tests/test_stage_bytes.py guards the bytes)."""
     copy = checkout_copy(tmp_path)
     source = copy / "src/modexp/rrt_mp.py"
     text = source.read_text()
@@ -74,7 +75,7 @@ def test_a_change_to_the_planner_code_reruns_the_evaluation_and_no_learning(smok
                                    "    rrt = dict(rrt)\n", 1))
     assert source.read_text() != text
     jobs = planned(dry_run(copy, smoke_study))
-    assert jobs.get("evaluate", 0) > 0 and not LEARNING & set(jobs), jobs
+    assert not (LEARNING | {"evaluate", "execute"}) & set(jobs), jobs
 
 
 def test_a_study_copied_to_another_folder_reruns_nothing(smoke_study, tmp_path):

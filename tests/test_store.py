@@ -50,8 +50,6 @@ def test_the_study_folder_links_to_the_store(scenario_study):
     assert (results / "comparisons/three/wide/trials/lizard/r/none.csv").resolve() != (results / "trials/lizard/r/none.csv").resolve()
     scene = (results / "comparisons/three/wide/scenes/lizard.xml").resolve()
     assert scene == (results / "comparisons/three/p3wide/scenes/lizard.xml").resolve() != (results / "scenes/lizard.xml").resolve()
-    assert "results/comparisons/three/p3wide/primitives/lizard/predefined.json" in \
-        (results / "comparisons/three/p3wide/stored/predefined.csv").read_text()
 
 
 def test_two_scenario_files_keep_both_comparisons(scenario_study, tmp_path):
@@ -83,7 +81,8 @@ def test_report_in_either_argument_form_describes_the_study_that_ran(smoke_study
     pages = []
     for form in (["--report", str(tmp_path / "a.html")], [f"--report={tmp_path / 'b.html'}"]):
         run = subprocess.run([sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory",
-                              str(smoke_study), "--cores", "1", *form], capture_output=True, text=True, cwd=ROOT)
+                              str(smoke_study), "--cores", "1", *form, "--configfile", str(ROOT / "config/smoke.yaml")],
+                             capture_output=True, text=True, cwd=ROOT)
         assert run.returncode == 0, run.stderr[-3000:]
         pages.append((tmp_path / form[-1].split("=")[-1].split("/")[-1]).read_text(errors="ignore"))
     for html in pages:
@@ -97,7 +96,7 @@ def test_a_dry_run_in_a_fresh_folder_writes_no_file(tmp_path):
     assert [f for f in written if not f.startswith(".snakemake")] == [], written
 
 
-def test_view_links_a_study_folder_to_the_store_and_keeps_a_result_it_would_lose(tmp_path, monkeypatch):
+def test_view_links_a_study_folder_to_the_store_and_records_the_key(tmp_path, monkeypatch):
     from modexp import study
 
     monkeypatch.chdir(tmp_path)
@@ -105,90 +104,41 @@ def test_view_links_a_study_folder_to_the_store_and_keeps_a_result_it_would_lose
     stored.parent.mkdir(parents=True)
     stored.write_text("learned")
     pairs = [("results/primitives/lizard/predefined.json", str(stored.relative_to(tmp_path)))]
-    study.view(pairs, "results/stored/predefined.csv")
+    assert study.current(*pairs[0])  # absent: Snakemake makes it anyway
+    study.view(pairs, {"0123456789abcdef": {"stage": "predefined", "version": 1}})
     link = tmp_path / pairs[0][0]
     assert link.is_symlink() and link.read_text() == "learned" and not os.path.isabs(os.readlink(link))
-    assert (tmp_path / "results/stored/predefined.csv").read_text().splitlines()[1] == ",".join(pairs[0])
+    assert study.current(*pairs[0]) and study.read_record("0123456789abcdef")["stage"] == "predefined"
     link.unlink()
-    link.write_text("another result")  # a file of the layout before the store: not overwritten
-    with pytest.raises(OSError, match="snakemake migrate"):
-        study.view(pairs, "results/stored/predefined.csv")
-    assert link.read_text() == "another result"
+    link.write_text("an edit")
+    assert not study.current(*pairs[0])
+    study.view(pairs)
+    assert link.is_symlink() and link.read_text() == "learned"
 
 
-def test_migrate_moves_only_what_was_made_with_the_same_params(tmp_path):
+def test_a_moved_key_names_what_moved():
     from modexp import study
-    from modexp.config import ConfigError
 
-    old, new = tmp_path / "results/primitives/lizard/predefined.json", tmp_path / "results/store/k/primitives/x.json"
-    old.parent.mkdir(parents=True)
-    old.write_text("learned")
-    os.utime(old, (1000, 1000))
-    records = {str(old): [repr(p) for p in ("settings", "code", "software", "robots")]}  # as Snakemake records them
-    with pytest.raises(ConfigError, match="nothing was moved"):
-        study.migrate([(old, new, ["settings", "other code"])], records.get)
-    assert old.is_file() and not new.exists()
-    assert study.migrate([(old, new, ["settings", "code"])], records.get) == [f"{old} -> {new}"]
-    assert new.read_text() == "learned" and new.stat().st_mtime == 1000 and not old.exists()
-
-
-def test_a_study_of_the_layout_before_the_store_migrates_recomputing_nothing(smoke_study, tmp_path):
-    """The smoke study put back in the layout before the store (each file where the study shows
-    it, with Snakemake's record of it as that layout wrote it: software mujoco and numpy only),
-    then `snakemake migrate`: it moves them into the store, and nothing is computed again."""
-    import json
-
-    from modexp import study
-    from modexp.config import load
-
-    workdir = tmp_path / "study"
-    shutil.copytree(smoke_study, workdir, symlinks=True)
-    config = load(ROOT, ROOT / "config/smoke.yaml")
-    new, legacy = (repr(study.software(config, names)) for names in (study.SOFTWARE, study.LEGACY_SOFTWARE))
-    metadata = str(workdir / ".snakemake/metadata")
-    for table in (workdir / "results/stored").glob("*.csv"):
-        for line in table.read_text().splitlines()[1:]:
-            shown, stored = line.split(",")
-            (workdir / shown).unlink()
-            (workdir / stored).rename(workdir / shown)
-            record = json.loads(study.record_path(stored, metadata).read_text())
-            record["params"] = [legacy if p == new else p for p in record["params"]]
-            study.record_path(shown, metadata).write_text(json.dumps(record))
-        table.unlink()
-    moved = snakemake(workdir, "migrate")
-    assert moved.returncode == 0 and "migrate: moved" in moved.stdout + moved.stderr, moved.stderr[-3000:]
-    plans_nothing_computed(workdir, target="all")
+    old = {"stage": "evaluate", "version": 1, "settings": '{"rrt": {"k_max": 8}}', "software": '{"mujoco": "4.1.0"}',
+           "primitives": "a" * 16}
+    new = {**old, "version": 2, "settings": '{"rrt": {"k_max": 9}}', "primitives": "b" * 16}
+    ups = {"a" * 16: {"settings": '{"pso": {"iterations": 2}}'}, "b" * 16: {"settings": '{"pso": {"iterations": 3}}'}}
+    assert study.moved(old, new, ups.get, ups.get) == ["primitives: pso.iterations: 2 -> 3", "rrt.k_max: 8 -> 9",
+                                                      "version 1 -> 2"]
+    assert study.moved(None, new) == ["the old key has no record of what made it"]
 
 
 def test_two_robots_of_the_same_bytes_share_a_key_and_each_runs_with_a_study_that_models_it(tmp_path):
     from modexp import config as cfg, study
-    from modexp.provenance import code_hash
 
     shutil.copy(ROOT / "config/robots/quadropod.yaml", tmp_path / "twin.yaml")
     plain = cfg.load(ROOT, ROOT / "config/smoke.yaml")
     twin = cfg.load(ROOT, ROOT / "config/smoke.yaml", {"robots": ["twin"], "robot_dir": [str(tmp_path)]})
     twin_root = study.scenario_root("pair", "twin")
-    studies = study.Studies({study.PLAIN: plain, twin_root: twin},
-                            {stage.command: code_hash(stage.command) for stage in study.STAGES.values()})
+    studies = study.Studies({study.PLAIN: plain, twin_root: twin})
     key = studies.key(study.PLAIN, "predefined", "quadropod")
     assert studies.key(twin_root, "predefined", "twin") == key  # computed once
     assert studies.root_of(key, "quadropod") == study.PLAIN
     assert studies.root_of(key, "twin") == twin_root  # the plain study has no twin.yaml
     with pytest.raises(study.ConfigError, match="no stage of lizard"):
         studies.root_of(key, "lizard")
-
-
-def test_migrate_finds_a_scenario_s_old_files_where_the_layout_before_kept_them():
-    """Before scenarios moved into their comparison's folder, a scenario's study was
-    results/scenarios/{name}/: `migrate` looks for its files there."""
-    from modexp import config as cfg, study
-    from modexp.provenance import code_hash
-
-    plain = cfg.load(ROOT, ROOT / "config/smoke.yaml")
-    p3 = cfg.load(ROOT, ROOT / "config/smoke.yaml", {"pso": {"iterations": 3}})
-    root = study.scenario_root("three", "p3")
-    studies = study.Studies({study.PLAIN: plain, root: p3},
-                            {stage.command: code_hash(stage.command) for stage in study.STAGES.values()})
-    assert root == "results/comparisons/three/p3/"
-    assert studies.legacy_path(root, "predefined", "quadropod") == "results/scenarios/p3/primitives/quadropod/predefined.json"
-    assert studies.legacy_path(root, "scene", "quadropod") == "results/scenes/quadropod.xml"  # the plain study's key

@@ -66,7 +66,7 @@ def planned(run) -> dict:
     assert run.returncode == 0, out[-3000:]
     if "Job stats:" not in out:
         return {}
-    rows = out.split("Job stats:")[1].split("Reasons")[0].splitlines()[3:]
+    rows = out.split("Job stats:")[1].split("Reasons")[0].split("\ntotal")[0].splitlines()[3:]
     cells = [r.split() for r in rows]
     return {c[0]: int(c[1]) for c in cells if len(c) == 2 and c[1].isdigit() and c[0] != "total"}
 

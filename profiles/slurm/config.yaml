@@ -16,9 +16,11 @@ executor: slurm
 jobs: 200                       # SLURM jobs queued at once (the full study has 3,018 per-set jobs, bundled into job groups of 10 sets: 318 SLURM jobs)
 cores: 2                        # the most CPUs a SLURM job asks for: the config's threads (2); a job group (below) then runs its sets
                                 #   one after another on those CPUs, asking for the sum of their runtimes. Bigger nodes: --cores 8 --config threads=8
-# Failure sets per SLURM job: the per-set jobs of each stage bundled into Snakemake job groups of 10
-# (the rules' `group`); `--group-components evaluate=50` on the command line overrides one. Results
+# Failure sets per SLURM job: the per-set jobs of each stage in a Snakemake job group of its own
+# (`groups`: a local run has none, where a group job around each job only costs time), bundled 10
+# to a SLURM job; `--group-components evaluate=50` on the command line overrides one. Results
 # never depend on it, and changing it recomputes no finished set.
+groups: ["adapted=adapted", "taskbased=taskbased", "evaluate=evaluate"]
 group-components: ["adapted=10", "taskbased=10", "evaluate=10"]
 latency-wait: 60                # shared file systems can be slow to show outputs
 rerun-incomplete: true

@@ -1,8 +1,8 @@
 """A published study (published/{name}/) restored into a study folder, so that a user starts
 from its finished stages instead of recomputing them.
 
-The archive holds the study folder as it ran: its store, its views' tables (results/stored/*.csv
-at the commit it ran, which say which key holds which stage of the plain study), its recorded
+The archive holds the study folder as it ran: its store, its links into it (which say which key
+holds which stage of the plain study), its recorded
 config and software (results/study.json) and the versions of the stages it ran with
 (`STAGES.json` beside the parts). Each stored stage is adopted under the key this checkout
 computes for it only when the key the archive's config, software and stage versions give is
@@ -23,6 +23,7 @@ import time
 from pathlib import Path
 
 from . import study
+from .study import key_of as key_of_parts
 from .config import ConfigError, robot_path
 
 RECORD = "results/published/{name}.json"  # what a restore adopted and left, in the study folder
@@ -39,20 +40,20 @@ def _pattern(stage: str) -> re.Pattern:
 
 
 def archived_views(staged: Path) -> list[tuple[str, str, str | None, str]]:
-    """(stage, robot, strategy, old key) for each stored stage the archived plain study showed."""
+    """(stage, robot, strategy, old key) for each stored stage the archived plain study showed:
+    read off its links into the store (every layout since the store has them)."""
+    patterns = {stage: _pattern(stage) for stage in study.STAGES}
     found = {}
-    for stage in study.STAGES:
-        table = staged / "results/stored" / f"{stage}.csv"
-        if not table.is_file():
+    for link in (staged / study.PLAIN).rglob("*"):
+        if not link.is_symlink():
             continue
-        pattern = _pattern(stage)
-        with table.open() as rows:
-            for row in csv.DictReader(rows):
-                match = pattern.match(row["path"])
-                if match:
-                    strategy = match.groupdict().get("strategy") if stage in study.RUNS else None
-                    found[(stage, match["robot"], strategy)] = study.key_in(row["stored"])
-    return [(stage, robot, strategy, key) for (stage, robot, strategy), key in found.items()]
+        path, key = str(link.relative_to(staged)), study.key_in(os.readlink(link))
+        for stage, pattern in patterns.items():
+            match = pattern.match(path)
+            if match and key:
+                strategy = match.groupdict().get("strategy") if stage in study.RUNS else None
+                found[(stage, match["robot"], strategy)] = key
+    return [(stage, robot, strategy, key) for (stage, robot, strategy), key in sorted(found.items(), key=str)]
 
 
 def unpack(folder: Path, staged: Path) -> None:
@@ -108,6 +109,24 @@ def restore(folder: Path, workdir: Path, config: dict, name: str, schema: Path) 
                 shutil.move(staged / study.STORE / old, target)
                 (target / study.KEY_RECORD).write_text(json.dumps(current.parts_of(key), indent=1, sort_keys=True) + "\n")
             adopted.append({**entry, "files": sum(1 for f in target.rglob("*") if f.is_file())})
+        for stage in study.STUDY_STAGES:  # Figs 12 and 13: links into the store, or files of the layout before
+            files = study.beside(study.shown(study.PLAIN, stage, ""), stage)
+            if not all(os.path.lexists(staged / f) for f in files):
+                continue
+            then, key = (key_of_parts(s.study_parts(study.PLAIN, stage)) for s in (archived, current))
+            entry = {"stage": stage, "robot": None, "strategy": None, "key": key}
+            if then != key:
+                left.append({**entry, "moved": study.moved(archived.parts_of(then), current.parts_of(key),
+                                                           archived.parts_of, current.parts_of)})
+                continue
+            target = workdir / study.STORE / key
+            if not target.exists():
+                for file in files:
+                    stored = target / Path(file).relative_to(study.PLAIN)
+                    stored.parent.mkdir(parents=True, exist_ok=True)
+                    shutil.copyfile(staged / file, stored)  # follows a link into the archive's store
+                (target / study.KEY_RECORD).write_text(json.dumps(current.parts_of(key), indent=1, sort_keys=True) + "\n")
+            adopted.append({**entry, "files": len(files)})
         for entry in adopted:  # one time for all: no stored file looks newer than one made from it
             for file in (workdir / study.STORE / entry["key"]).rglob("*"):
                 os.utime(file, (now, now))

@@ -64,7 +64,17 @@ STAGES = {
     "execute": Stage(("seed", "module", "cpg"), {"primitives": ("virtual_goal",), "physics": ("backend",)},
                      ("model", "primitives")),
 }
-VERSIONS = {name: stage.version for name, stage in STAGES.items()}
+# Stages of a whole study, not of a robot: Fig. 12's learning on the physical robot (and its
+# supplement) and Fig. 13's plans executed on it; stored and shown as the others.
+REALITY = ("seed", "module", "servo", "physics", "cpg", "pso", "reality")
+STUDY_STAGES = {
+    "realitygap": Stage(REALITY, {"scene": ("start",)}),
+    "supplement": Stage(REALITY, {"scene": ("start",)}),
+    # rrt: every key but the Fig. 8 examples (NOT_READ); reality: only its spreads (the physical robots)
+    "fig13": Stage(("seed", "module", "physics", "cpg", "primitives", "scene", "fig13"),
+                   {"rrt": None, "reality": ("perturbation",)}),
+}
+VERSIONS = {name: stage.version for name, stage in {**STAGES, **STUDY_STAGES}.items()}
 NOT_READ = {"rrt": ("examples",)}
 SIMULATING = ("predefined", "adapted", "taskbased", "evaluate", "execute")
 
@@ -80,7 +90,8 @@ def settings(config: dict, sections=(), parts=None) -> str:
 
 
 def stage_settings(config: dict, stage: str) -> str:
-    return settings(config, STAGES[stage].sections, STAGES[stage].parts)
+    spec = STAGES.get(stage) or STUDY_STAGES[stage]
+    return settings(config, spec.sections, spec.parts)
 
 
 # what the simulating stages compute with: the physics, the arrays, the hull of strategy m's cost
@@ -196,11 +207,14 @@ PATHS = {
     "taskbased": "{root}primitives/{robot}/taskbased/{broken}.json",
     "evaluate": "{root}trials/{robot}/{strategy}/{broken}.csv",
     "execute": "{root}primitives/{robot}/executed/{strategy}/{broken}.json",
+    "realitygap": "{root}tables/fig12.csv",
+    "supplement": "{root}tables/fig12_supplement.csv",
+    "fig13": "{root}tables/fig13.csv",
 }
 
 
 RUNS = ("evaluate", "execute")  # stages with a key per strategy
-BESIDE = {"model": ".png", "evaluate": ".json"}  # a second file each of these stages writes
+BESIDE = {"model": (".png",), "evaluate": (".json",), "fig13": ("_runs.csv", "_paths.json")}  # more files a stage writes
 
 
 def stored(key: str, stage: str, robot: str, broken: str = "none", strategy: str | None = None) -> str:
@@ -216,8 +230,9 @@ def shown(root: str, stage: str, robot: str, broken: str = "none", strategy: str
 
 
 def beside(path: str, stage: str) -> list[str]:
-    """A stage's files for one output: the path, and the second file it writes, if any."""
-    return [path] + ([str(Path(path).with_suffix(BESIDE[stage]))] if stage in BESIDE else [])
+    """A stage's files for one output: the path, and the others it writes beside it."""
+    stem = path[: -len(Path(path).suffix)]
+    return [path] + [stem + end for end in BESIDE.get(stage, ())]
 
 
 KEY_RECORD = "key.json"  # in each key's folder: what the key is the hash of (Studies.parts)
@@ -254,6 +269,29 @@ class Studies:
 
     def key(self, root: str, stage: str, robot: str, strategy: str | None = None) -> str:
         return key_of(self.parts(root, stage, robot, strategy))
+
+    def study_parts(self, root: str, stage: str) -> dict:
+        """What a whole-study stage's outputs depend on: Fig. 12's the physical robot's file, Fig.
+        13's the keys of its cases' models and primitives (fig13_cases)."""
+        from .config import FIG13_TASK
+
+        memo = (root, stage)
+        if memo not in self._parts:
+            config = self.configs[root]
+            parts = {"stage": stage, "version": self.versions[stage], "settings": stage_settings(config, stage),
+                     "software": self.software_of(config)}
+            if stage == "fig13":
+                cases = fig13_cases(config)
+                parts["inputs"] = [self.key(root, "model" if case.scene == FIG13_TASK else "scene", case.robot)
+                                   for case in cases] + [self.key(root, KIND[case.strategy], case.robot) for case in cases]
+            else:
+                parts["robot"] = digest(robot_path(config, config["reality"]["robot"]))
+            self._parts[memo] = parts
+        return self._parts[memo]
+
+    def study_path(self, root: str, stage: str) -> str:
+        """Where a whole-study stage's output is stored."""
+        return f"{STORE}{key_of(self.study_parts(root, stage))}/" + PATHS[stage].format(root="")
 
     def parts_of(self, key: str) -> dict | None:
         """The parts of a key this config's studies have computed (None: not one of them)."""
@@ -361,6 +399,18 @@ def _diff(before, after, prefix=""):
             yield from _diff(before.get(key), after.get(key), f"{prefix}{key}.")
     elif before != after:
         yield prefix[:-1], json.dumps(before), json.dumps(after)
+
+
+def record_path(path: str, metadata: str = ".snakemake/metadata") -> Path:
+    """Where Snakemake 9 keeps an output's record (persistence/file.py: the path in URL-safe
+    base64, split into folders where a name would pass the file system's longest)."""
+    import base64
+    import os
+
+    name = base64.urlsafe_b64encode(path.encode()).decode()
+    longest = (os.pathconf(metadata, "PC_NAME_MAX") if Path(metadata).is_dir() else 255) or 255
+    parts = [name[i:i + longest - 1] for i in range(0, len(name), longest - 1)]
+    return Path(metadata, *["@" + part for part in parts[:-1]], parts[-1])
 
 
 def fig13_cases(config: dict) -> list:

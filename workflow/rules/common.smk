@@ -53,9 +53,10 @@ ROOT = "results/|results/comparisons/[A-Za-z0-9_-]+/[A-Za-z0-9_-]+/|results/morp
 
 def root_of(wildcards):
     """The study a job runs for: its root (results/, a scenario's), or for a stored stage
-    (results/store/{key}/) any study with that key: they compute the same."""
-    key = wildcards.get("key")
-    return STUDIES.root_of(key, wildcards.robot) if key else wildcards.get("root", study.PLAIN)
+    (results/store/{key}/) any study with that key: they compute the same; a whole-study stage's
+    (Figs 12, 13) the plain study's."""
+    key, robot = wildcards.get("key"), wildcards.get("robot")
+    return STUDIES.root_of(key, robot) if key and robot else wildcards.get("root", study.PLAIN)
 
 
 def of(wildcards):
@@ -101,7 +102,7 @@ def settings_of(root, stage):
 
 
 def stage_version(stage):
-    return study.STAGES[stage].version
+    return study.VERSIONS[stage]
 
 
 def held(**stages):
@@ -283,6 +284,9 @@ EXPLAINED = set()
 
 def view_pairs(stage, wildcards):
     """(the file in the study's folder, where the study stores it) for a view job's files."""
+    if stage in study.STUDY_STAGES:
+        return list(zip(study.beside(study.shown(study.PLAIN, stage, ""), stage),
+                        study.beside(STUDIES.study_path(study.PLAIN, stage), stage)))
     root, robot, broken, strategy = wildcards.root, wildcards.robot, wildcards.get("broken", "none"), wildcards.get("strategy")
     if root not in STUDIES.configs:
         raise WorkflowError(f"{root}: not a folder of this config's studies (results/, its scenarios', results/morphology/)")

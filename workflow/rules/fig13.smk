@@ -6,9 +6,8 @@ try:
     FIG13_CASES = study.fig13_cases(config)
 except ConfigError as err:
     raise WorkflowError(f"config: {err}")
-# rrt: every key but the Fig. 8 examples (study.NOT_READ): adding an example reruns no Fig. 13;
-# reality: only its spreads (the physical robots), so Fig. 12's budget or tau reruns no Fig. 13
-FIG13_SETTINGS = ("seed", "module", "physics", "cpg", "primitives", "scene", "fig13")
+# What it reads: study.STUDY_STAGES["fig13"] (adding a Fig. 8 example, or Fig. 12's budget or
+# tau, reruns no Fig. 13); stored by its key and shown in results/tables/ (view_fig13).
 
 
 # Per case (fig13.cases, the task last) the model it plans in, the scene's (the open floor's for
@@ -25,19 +24,19 @@ rule fig13_runs:
     input:
         **FIG13_INPUTS,
     output:
-        table=report("results/tables/fig13.csv", caption=caption("fig13_table"), category="Tables"),
-        runs=report("results/tables/fig13_runs.csv", caption=caption("fig13_runs"), category="Tables"),
-        paths="results/tables/fig13_paths.json",
-        planning="results/benchmarks/fig13_planning.csv",
+        table="results/store/{key}/tables/fig13.csv",
+        runs="results/store/{key}/tables/fig13_runs.csv",
+        paths="results/store/{key}/tables/fig13_paths.json",
+        planning="results/store/{key}/benchmarks/fig13_planning.csv",
     params:
-        settings=lambda wildcards: settings(*FIG13_SETTINGS, rrt=None, reality=["perturbation"]),
-        code=code_hash("cli:cmd_fig13", package=PACKAGE),
+        settings=study.stage_settings(config, "fig13"),
+        version=stage_version("fig13"),
         software=SOFTWARE,
     threads: config["threads"]
     log:
-        "results/logs/fig13.log",
+        "results/store/{key}/logs/fig13.log",
     benchmark:
-        "results/benchmarks/fig13.tsv"
+        "results/store/{key}/benchmarks/fig13.tsv"
     shell:
         "modexp fig13 --models {input.models} --primitives {input.primitives} --settings {params.settings:q}"
         " --threads {threads} --out {output.table} --runs {output.runs} --paths {output.paths}"

@@ -1,6 +1,6 @@
 # Stage 5: Fig. 12, learning on the "physical" robot (paper Sec. V-B), a perturbed simulation.
-# the physical robot runs on the open floor from the scene's start: the obstacles are not read
-REALITY_SETTINGS = ("seed", "module", "servo", "physics", "cpg", "pso", "reality")
+# the physical robot runs on the open floor from the scene's start: the obstacles are not read;
+# stored by its key (study.STUDY_STAGES) and shown in results/tables/ (view_realitygap).
 # The supplement's long run (reality.supplement trials) is built with Fig. 12 only when the config asks for it.
 REALITY_ROBOT = robot_files(lambda wildcards: [config["reality"]["robot"]])
 FIG12_SUPPLEMENT = ["results/figures/fig12_supplement.png"] if config["reality"]["supplement"] else []
@@ -8,16 +8,17 @@ FIG12_SUPPLEMENT = ["results/figures/fig12_supplement.png"] if config["reality"]
 
 rule realitygap:
     output:
-        report("results/tables/fig12.csv", caption=caption("fig12_table"), category="Tables"),
+        "results/store/{key}/tables/fig12.csv",
     params:
         **REALITY_ROBOT,
-        settings=lambda wildcards: settings(*REALITY_SETTINGS, scene=("start",)),
-        code=code_hash("cli:cmd_realitygap", package=PACKAGE),
+        settings=study.stage_settings(config, "realitygap"),
+        version=stage_version("realitygap"),
+        software=SOFTWARE,
     threads: config["threads"]
     log:
-        "results/logs/realitygap.log",
+        "results/store/{key}/logs/realitygap.log",
     benchmark:
-        "results/benchmarks/realitygap.tsv"
+        "results/store/{key}/benchmarks/realitygap.tsv"
     shell:
         "modexp realitygap --robot {params.robot_files} --settings {params.settings:q} --threads {threads}"
         " --out {output} 2> {log}"
@@ -25,16 +26,17 @@ rule realitygap:
 
 rule realitygap_supplement:
     output:
-        report("results/tables/fig12_supplement.csv", caption=caption("fig12_supplement_table"), category="Tables"),
+        "results/store/{key}/tables/fig12_supplement.csv",
     params:
         **REALITY_ROBOT,
-        settings=lambda wildcards: settings(*REALITY_SETTINGS, scene=("start",)),
-        code=code_hash("cli:cmd_realitygap", package=PACKAGE),
+        settings=study.stage_settings(config, "supplement"),
+        version=stage_version("supplement"),
+        software=SOFTWARE,
     threads: config["threads"]
     log:
-        "results/logs/realitygap_supplement.log",
+        "results/store/{key}/logs/realitygap_supplement.log",
     benchmark:
-        "results/benchmarks/realitygap_supplement.tsv"
+        "results/store/{key}/benchmarks/realitygap_supplement.tsv"
     shell:
         "modexp realitygap --supplement --robot {params.robot_files} --settings {params.settings:q} --threads {threads}"
         " --out {output} 2> {log}"
