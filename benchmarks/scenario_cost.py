@@ -16,8 +16,7 @@ from pathlib import Path
 import pandas as pd
 
 from modexp.config import load, study_sets
-from modexp.provenance import code_hash
-from modexp.study import STAGES, Studies, scenario_configs
+from modexp.study import Studies, comparison_name, scenario_configs
 
 ROOT = Path(__file__).resolve().parents[1]
 LEARNING = ("predefined", "adapted", "taskbased")
@@ -53,8 +52,7 @@ def main() -> None:
     ap.add_argument("--configfile", nargs="+", required=True, help="the run's overlays, with its scenarios")
     args = ap.parse_args()
     config = load(ROOT, *[Path(f).resolve() for f in args.configfile])
-    studies = Studies(scenario_configs(config, ROOT, {}),
-                      {stage.command: code_hash(stage.command) for stage in STAGES.values()})
+    studies = Studies(scenario_configs(config, ROOT, {}, comparison_name(config, args.configfile)))
     scenarios = [root for root in studies.configs if root != "results/"]
     shared, separate = {}, {"learning": 0.0, "evaluation": 0.0}
     for root in scenarios:

@@ -27,7 +27,7 @@ from pathlib import Path
 TABLES = ("sratio", "summary", "fig10", "budget", "speed", "rates", "paired", "survival", "hull", "fig12")
 FIGURES = ("fig09", "fig10", "fig10_budget", "fig11", "fig12", "convergence", "survival", "hull")
 FIG13 = {"fig13.csv": "tables/fig13.csv", "fig13_runs.csv": "tables/fig13_runs.csv", "fig13.png": "figures/fig13.png",
-         "fig13.pdf": "figures/fig13.pdf", "planning.csv": "benchmarks/fig13_planning.csv"}  # docs/fig13/README.md
+         "fig13.pdf": "figures/fig13.pdf"}  # docs/fig13/README.md; and planning.csv, beside the stored table
 COMPARISON = ("summary.csv", "paired.csv", "spread.csv", "comparison.png")
 REPORT_LIMIT = 5 * 2**20  # bytes: issue 33 commits the report only under 5 MB
 
@@ -48,7 +48,8 @@ def wanted(kind: str, results: Path) -> dict[str, Path]:
         files |= {"fig13.csv": results / "tables" / "fig13.csv", "fig13.png": results / "figures" / "fig13.png"}
         return files
     if kind == "fig13":
-        return {name: results / path for name, path in FIG13.items()}
+        stored = (results / FIG13["fig13.csv"]).resolve().parents[1]  # results/store/{key}/
+        return {name: results / path for name, path in FIG13.items()} | {"planning.csv": stored / "benchmarks/fig13_planning.csv"}
     if kind.startswith("comparison/") and kind.count("/") == 1:
         return {f: results / "comparisons" / kind.split("/")[1] / f for f in COMPARISON}
     raise PublishError(f"{kind}: not a kind of output (study, fig13, comparison/NAME)")

@@ -93,40 +93,36 @@ def restore(folder: Path, workdir: Path, config: dict, name: str, schema: Path) 
         archived_config = _validated({**recorded["config"], "robot_dir": config["robot_dir"]}, schema)
         archived = study.Studies({study.PLAIN: archived_config}, versions, lambda _: software)
         current = study.Studies({study.PLAIN: config})
+        changed = {robot for robot, digest in stages["robots"].items() if study.digest(robot_path(config, robot)) != digest}
         adopted, left, now = [], [], time.time()
-        for stage, robot, strategy, old in archived_views(staged):
-            then, key = archived.key(study.PLAIN, stage, robot, strategy), current.key(study.PLAIN, stage, robot, strategy)
-            entry = {"stage": stage, "robot": robot, "strategy": strategy, "key": key}
-            if study.digest(robot_path(config, robot)) != stages["robots"].get(robot):
+
+        def adopt(entry: dict, then: str, robots: set, put) -> None:
+            """Adopt one stored stage under its key, `put(folder)` filling its folder, or say what moved."""
+            key = entry["key"]
+            if robots & changed:
                 left.append({**entry, "moved": ["the robot file's bytes"]})
-                continue
-            if then != key:
+            elif then != key:
                 left.append({**entry, "moved": study.moved(archived.parts_of(then), current.parts_of(key),
                                                            archived.parts_of, current.parts_of)})
-                continue
-            target = workdir / study.STORE / key
-            if not target.exists():
-                shutil.move(staged / study.STORE / old, target)
-                (target / study.KEY_RECORD).write_text(json.dumps(current.parts_of(key), indent=1, sort_keys=True) + "\n")
-            adopted.append({**entry, "files": sum(1 for f in target.rglob("*") if f.is_file())})
+            else:
+                target = workdir / study.STORE / key
+                if not target.exists():
+                    put(target)
+                    (target / study.KEY_RECORD).write_text(json.dumps(current.parts_of(key), indent=1, sort_keys=True) + "\n")
+                adopted.append({**entry, "files": sum(1 for f in target.rglob("*") if f.is_file())})
+
+        for stage, robot, strategy, old in archived_views(staged):
+            key = current.key(study.PLAIN, stage, robot, strategy)
+            adopt({"stage": stage, "robot": robot, "strategy": strategy, "key": key},
+                  archived.key(study.PLAIN, stage, robot, strategy), {robot},
+                  lambda target, old=old: shutil.move(staged / study.STORE / old, target))
         for stage in study.STUDY_STAGES:  # Figs 12 and 13: links into the store, or files of the layout before
             files = study.beside(study.shown(study.PLAIN, stage, ""), stage)
-            if not all(os.path.lexists(staged / f) for f in files):
-                continue
-            then, key = (key_of_parts(s.study_parts(study.PLAIN, stage)) for s in (archived, current))
-            entry = {"stage": stage, "robot": None, "strategy": None, "key": key}
-            if then != key:
-                left.append({**entry, "moved": study.moved(archived.parts_of(then), current.parts_of(key),
-                                                           archived.parts_of, current.parts_of)})
-                continue
-            target = workdir / study.STORE / key
-            if not target.exists():
-                for file in files:
-                    stored = target / Path(file).relative_to(study.PLAIN)
-                    stored.parent.mkdir(parents=True, exist_ok=True)
-                    shutil.copyfile(staged / file, stored)  # follows a link into the archive's store
-                (target / study.KEY_RECORD).write_text(json.dumps(current.parts_of(key), indent=1, sort_keys=True) + "\n")
-            adopted.append({**entry, "files": len(files)})
+            if all(os.path.lexists(staged / f) for f in files):
+                key = key_of_parts(current.study_parts(study.PLAIN, stage))
+                adopt({"stage": stage, "robot": None, "strategy": None, "key": key},
+                      key_of_parts(archived.study_parts(study.PLAIN, stage)), set(stages["robots"]),
+                      lambda target, files=files: _copy(staged, files, target))
         for entry in adopted:  # one time for all: no stored file looks newer than one made from it
             for file in (workdir / study.STORE / entry["key"]).rglob("*"):
                 os.utime(file, (now, now))
@@ -138,6 +134,14 @@ def restore(folder: Path, workdir: Path, config: dict, name: str, schema: Path) 
     record.parent.mkdir(parents=True, exist_ok=True)
     record.write_text(json.dumps(result, indent=1) + "\n")
     return result
+
+
+def _copy(staged: Path, files: list[str], target: Path) -> None:
+    """A study folder's files into a key's folder (a link is followed into the archive's store)."""
+    for file in files:
+        stored = target / Path(file).relative_to(study.PLAIN)
+        stored.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(staged / file, stored)
 
 
 def _validated(config: dict, schema: Path) -> dict:
