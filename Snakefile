@@ -87,4 +87,7 @@ rule all:
         rules.figures.input,
         rules.fig12.output.png,
         rules.fig13.output.png if FIG13_CASES else [],
+        # the stored whole-study stages' tables, so that a deleted view comes back
+        [f for stage in ("realitygap", *(("supplement",) if config["reality"]["supplement"] else ()),
+                         *(("fig13",) if FIG13_CASES else ())) for f in study.beside(study.shown(study.PLAIN, stage, ""), stage)],
         rules.scenarios.input if SCENARIOS else [],

@@ -49,7 +49,9 @@ from modexp.io import read_json
 from modexp.primitive import Learner, parameters
 from modexp.rrt_mp import grow, k_extended
 from modexp.simulation import DIVERGED, TOUCHED_OBSTACLE, TURNED_OVER, yaw
-from modexp.study import COMPARISON_ROOT, LEGACY_SCENARIO_ROOT, PATHS
+from modexp.study import COMPARISON_ROOT, PATHS
+
+LEGACY_SCENARIO_ROOT = "results/scenarios/"  # a scenario's folder in work folders from before 29ec2b5
 
 SIDES = ("before", "beside", "behind")
 

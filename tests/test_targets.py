@@ -136,7 +136,7 @@ def test_deleted_links_come_back_and_a_deleted_key_folder_reruns_its_stage_and_w
     assert not COMPUTED & set(jobs), jobs
     run = snakemake(workdir)
     assert run.returncode == 0, run.stderr[-3000:]
-    assert all(link.is_symlink() and link.exists() for link in links)
+    assert [link for link in links if not (link.is_symlink() and link.exists())] == []
     taskbased = (workdir / "results/primitives/lizard/taskbased/none.json").resolve().parents[3]
     shutil.rmtree(taskbased)
     jobs = planned(snakemake(workdir, "-n"))

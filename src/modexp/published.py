@@ -74,7 +74,7 @@ def unpack(folder: Path, staged: Path) -> None:
             raise ConfigError(f"{folder}: {path} does not match MANIFEST.tsv (a damaged archive)")
 
 
-def restore(folder: Path, workdir: Path, config: dict, name: str, schema: Path) -> dict:
+def restore(folder: Path, workdir: Path, config: dict, name: str, schema: Path, log: str | None = None) -> dict:
     """Adopt the archive's stored stages of the plain study into `workdir`'s store under this
     checkout's keys for `config`; returns (and writes, RECORD) what was adopted and what was left.
     The archive's robot files are this checkout's where their bytes are those it ran with
@@ -133,6 +133,9 @@ def restore(folder: Path, workdir: Path, config: dict, name: str, schema: Path) 
     record = workdir / RECORD.format(name=name)
     record.parent.mkdir(parents=True, exist_ok=True)
     record.write_text(json.dumps(result, indent=1) + "\n")
+    if log:
+        Path(log).parent.mkdir(parents=True, exist_ok=True)
+        Path(log).write_text(summary(result, name))
     return result
 
 
@@ -152,3 +155,11 @@ def _validated(config: dict, schema: Path) -> dict:
     config.setdefault("threads", 1)
     validate(config, str(schema))
     return config
+
+
+def summary(done: dict, name: str) -> str:
+    """What a restore adopted and left, one line a stage left, for the log and the terminal."""
+    lines = [f"published {name}: adopted {len(done['adopted'])} stored stages, left {len(done['left'])} to compute"]
+    lines += [f"  {e['stage']} {e['robot'] or ''} {e['strategy'] or ''}: " + "; ".join(e["moved"]) for e in done["left"]]
+    print(*lines, sep="\n")
+    return "\n".join(lines) + "\n"

@@ -74,6 +74,7 @@ STUDY_STAGES = {
     "fig13": Stage(("seed", "module", "physics", "cpg", "primitives", "scene", "fig13"),
                    {"rrt": None, "reality": ("perturbation",)}),
 }
+UPSTREAM = {up for stage in STAGES.values() for up in stage.upstream}  # the names of the keys a key holds
 VERSIONS = {name: stage.version for name, stage in {**STAGES, **STUDY_STAGES}.items()}
 NOT_READ = {"rrt": ("examples",)}
 SIMULATING = ("predefined", "adapted", "taskbased", "evaluate", "execute")
@@ -385,7 +386,7 @@ def moved(old: dict | None, new: dict, old_of=read_record, new_of=read_record) -
             changes.append(f"version {before} -> {after}")
         elif name == "robot":
             changes.append("the robot file's bytes")
-        elif name in STAGES and before and after and old_of(before) is not None and new_of(after) is not None:
+        elif name in UPSTREAM and before and after and old_of(before) is not None and new_of(after) is not None:
             changes += [f"{name}: {change}" for change in moved(old_of(before), new_of(after), old_of, new_of)]
         else:
             changes.append(f"{name}'s key")

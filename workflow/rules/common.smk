@@ -330,6 +330,22 @@ def explain(stage, mine, target):
     logger.info(f"{stage} in {where}: {why}")
 
 
+def view_log(path):
+    """A view's log: where its files came from, under the study's logs/view/."""
+    root = "{root}" if path.startswith("{root}") else study.PLAIN
+    return f"{root}logs/view/{path[len(root):]}.log"
+
+
+def make_view(stage, wildcards, inputs, log):
+    """A view job: link the study's files to the store, record the keys, delete its markers."""
+    pairs = view_pairs(stage, wildcards)
+    study.view(pairs, key_records(pairs))
+    write_text(log, "".join(f"{mine} -> {target}\n" for mine, target in pairs))
+    for marker in inputs:
+        if marker.startswith(STALE):
+            os.remove(marker)
+
+
 def key_records(pairs):
     """Each stored file's key with its parts, for its folder's record (study.KEY_RECORD)."""
     keys = {study.key_in(target) for _, target in pairs}

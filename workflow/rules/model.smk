@@ -42,7 +42,16 @@ rule models:
 # The study folder's views of the stored stages, one rule a stage, so that any of its files can
 # be named on the command line; a view reruns when its stored file is newer or, by a marker
 # (view_inputs), when it shows another key than the study computes (docs/store.md).
-def view_rule(stage, outputs):
+# The plain study's whole-study stages (Figs 12 and 13) are captioned in the report.
+CAPTIONED = {"fig12.csv": "fig12_table", "fig12_supplement.csv": "fig12_supplement_table", "fig13.csv": "fig13_table",
+             "fig13_runs.csv": "fig13_runs"}
+VIEWS = [(stage, study.beside(study.PATHS[stage], stage)) for stage in VIEWED] + [
+    (stage, [report(path, caption=caption(CAPTIONED[os.path.basename(path)]), category="Tables")
+             if os.path.basename(path) in CAPTIONED else path
+             for path in study.beside(study.shown(study.PLAIN, stage, ""), stage)]) for stage in study.STUDY_STAGES]
+
+for stage, outputs in VIEWS:
+
     rule:
         name:
             f"view_{stage}"
@@ -50,22 +59,10 @@ def view_rule(stage, outputs):
             view_inputs(stage),
         output:
             outputs,
+        params:
+            stage=stage,
+        log:
+            view_log(outputs[0]),
         localrule: True
         run:
-            pairs = view_pairs(stage, wildcards)
-            study.view(pairs, key_records(pairs))
-            for marker in input:
-                if marker.startswith(STALE):
-                    os.remove(marker)
-
-
-for stage in VIEWED:
-    view_rule(stage, study.beside(study.PATHS[stage], stage))
-
-# The plain study's whole-study stages (Figs 12 and 13), shown and captioned in the report.
-CAPTIONED = {"fig12.csv": "fig12_table", "fig12_supplement.csv": "fig12_supplement_table", "fig13.csv": "fig13_table",
-             "fig13_runs.csv": "fig13_runs"}
-for stage in study.STUDY_STAGES:
-    view_rule(stage, [report(path, caption=caption(CAPTIONED[os.path.basename(path)]), category="Tables")
-                      if os.path.basename(path) in CAPTIONED else path
-                      for path in study.beside(study.shown(study.PLAIN, stage, ""), stage)])
+            make_view(params.stage, wildcards, input, log[0])

@@ -8,11 +8,11 @@ rule published:
     input:
         os.path.join(workflow.basedir, "published/{name}/MANIFEST.tsv"),
     output:
-        f"{published.RECORD.format(name='{name}')}",
+        published.RECORD.format(name="{name}"),
+    params:
+        schema=os.path.join(workflow.basedir, SCHEMA),
+    log:
+        "results/logs/published/{name}.log",
     localrule: True
     run:
-        done = published.restore(os.path.dirname(input[0]), ".", STUDIES.configs[study.PLAIN], wildcards.name,
-                                 os.path.join(workflow.basedir, SCHEMA))
-        print(f"published {wildcards.name}: adopted {len(done['adopted'])} stored stages,"
-              f" left {len(done['left'])} to compute", *[f"  {e['stage']} {e['robot']} {e['strategy'] or ''}: "
-              + "; ".join(e["moved"]) for e in done["left"]], sep="\n")
+        published.restore(os.path.dirname(input[0]), ".", STUDIES.configs[study.PLAIN], wildcards.name, params.schema, log[0])
