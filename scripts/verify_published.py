@@ -11,6 +11,7 @@ put back. Prints one line a file and exits non-zero when any differs."""
 
 import argparse
 import json
+import os
 import random
 import shutil
 import subprocess
@@ -53,7 +54,8 @@ def main(argv=None) -> int:
         same = file.is_file() and file.read_bytes() == before[file]
         differ += not same
         print(f"{'same' if same else 'DIFFERS'}  {file.relative_to(args.workdir)}")
-        file.write_bytes(before[file])
+        # the published file back, with its modification time: nothing downstream looks out of date
+        os.replace(aside / file.relative_to(args.workdir), file)
     shutil.rmtree(aside, ignore_errors=True)
     if run.returncode:
         print(run.stdout[-3000:] + run.stderr[-3000:], file=sys.stderr)

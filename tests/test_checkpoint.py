@@ -107,7 +107,8 @@ def test_a_published_smoke_study_is_adopted_under_this_checkout_s_keys(smoke_stu
     (archive / published.VERSIONS).write_text(json.dumps({"versions": study.VERSIONS, "robots": digests}))
     done = published.restore(archive, tmp_path / "new", config, "smoke", ROOT / "workflow/schemas/config.schema.yaml")
     assert not done["left"] and {e["stage"] for e in done["adopted"]} == {*study.STAGES, "realitygap", "fig13"}, done
-    plans_nothing_computed(tmp_path / "new", target="all")
+    jobs = plans_nothing_computed(tmp_path / "new", target="all")
+    assert not [job for job in jobs if job.startswith("view_")], jobs  # the folder linked as the archive's was
     (archive / published.VERSIONS).write_text(json.dumps({"versions": {**study.VERSIONS, "adapted": 0},
                                                           "robots": digests}))
     again = published.restore(archive, tmp_path / "other", config, "smoke", ROOT / "workflow/schemas/config.schema.yaml")

@@ -30,29 +30,34 @@ RECORD = "results/published/{name}.json"  # what a restore adopted and left, in 
 VERSIONS = "STAGES.json"  # beside the parts: the stage versions the archive's stages ran with
 
 
-def _pattern(stage: str) -> re.Pattern:
-    """A study-folder path of the plain study's stage, its wildcards as groups."""
-    template = re.escape(study.PATHS[stage].format(root=study.PLAIN, robot="{robot}", broken="{broken}",
-                                                   strategy="{strategy}"))
-    for name in ("robot", "broken", "strategy"):
-        template = template.replace(re.escape("{" + name + "}"), f"(?P<{name}>[^/]+)")
-    return re.compile(template + "$")
+def _pattern(stage: str) -> list[re.Pattern]:
+    """The study-folder paths of the plain study's stage (and of the files beside), wildcards as groups."""
+    path = study.PATHS[stage].format(root=study.PLAIN, robot="{robot}", broken="{broken}", strategy="{strategy}")
+    patterns = []
+    for template in map(re.escape, study.beside(path, stage)):
+        for name in ("robot", "broken", "strategy"):
+            template = template.replace(re.escape("{" + name + "}"), f"(?P<{name}>[^/]+)")
+        patterns.append(re.compile(template + "$"))
+    return patterns
 
 
-def archived_views(staged: Path) -> list[tuple[str, str, str | None, str]]:
+def archived_views(staged: Path, links: dict | None = None) -> list[tuple[str, str, str | None, str]]:
     """(stage, robot, strategy, old key) for each stored stage the archived plain study showed:
-    read off its links into the store (every layout since the store has them)."""
+    read off its links into the store (every layout since the store has them); `links` gets
+    each link's path by its stage, robot and strategy."""
     patterns = {stage: _pattern(stage) for stage in study.STAGES}
     found = {}
-    for link in (staged / study.PLAIN).rglob("*"):
+    for link in sorted((staged / study.PLAIN).rglob("*")):
         if not link.is_symlink():
             continue
         path, key = str(link.relative_to(staged)), study.key_in(os.readlink(link))
-        for stage, pattern in patterns.items():
+        for stage, pattern in ((stage, p) for stage, ps in patterns.items() for p in ps):
             match = pattern.match(path)
             if match and key:
                 strategy = match.groupdict().get("strategy") if stage in study.RUNS else None
                 found[(stage, match["robot"], strategy)] = key
+                if links is not None:
+                    links.setdefault((stage, match["robot"], strategy), []).append(path)
     return [(stage, robot, strategy, key) for (stage, robot, strategy), key in sorted(found.items(), key=str)]
 
 
@@ -111,7 +116,8 @@ def restore(folder: Path, workdir: Path, config: dict, name: str, schema: Path, 
                     (target / study.KEY_RECORD).write_text(json.dumps(current.parts_of(key), indent=1, sort_keys=True) + "\n")
                 adopted.append({**entry, "files": sum(1 for f in target.rglob("*") if f.is_file())})
 
-        for stage, robot, strategy, old in archived_views(staged):
+        links = {}
+        for stage, robot, strategy, old in archived_views(staged, links):
             key = current.key(study.PLAIN, stage, robot, strategy)
             adopt({"stage": stage, "robot": robot, "strategy": strategy, "key": key},
                   archived.key(study.PLAIN, stage, robot, strategy), {robot},
@@ -126,6 +132,12 @@ def restore(folder: Path, workdir: Path, config: dict, name: str, schema: Path, 
         for entry in adopted:  # one time for all: no stored file looks newer than one made from it
             for file in (workdir / study.STORE / entry["key"]).rglob("*"):
                 os.utime(file, (now, now))
+        # and the study's folder linked to them as the archive's was, so that no view is to make
+        study.view([(mine, f"{study.STORE}{entry['key']}/{Path(mine).relative_to(study.PLAIN)}")
+                    for entry in adopted
+                    for mine in links.get((entry["stage"], entry["robot"], entry["strategy"]),
+                                          study.beside(study.shown(study.PLAIN, entry["stage"], ""), entry["stage"])
+                                          if entry["stage"] in study.STUDY_STAGES else [])], base=workdir)
     finally:
         shutil.rmtree(workdir / "results/.published", ignore_errors=True)
     commit = (folder / "COMMIT").read_text().strip() if (folder / "COMMIT").is_file() else None

@@ -343,23 +343,23 @@ def current(mine: str, target: str) -> bool:
     return os.path.islink(mine) and os.readlink(mine) == os.path.relpath(target, os.path.dirname(mine))
 
 
-def view(pairs, records: dict | None = None) -> None:
+def view(pairs, records: dict | None = None, base: Path = Path(".")) -> None:
     """Show stored files in a study's folder: each (path, stored) as a relative link, so the
     folder can be moved with its store; `records`: each key's parts, written once into its
-    folder (KEY_RECORD) so that a later rerun can say what moved."""
+    folder (KEY_RECORD) so that a later rerun can say what moved; paths relative to `base`."""
     import os
 
     from .io import write_text
 
     for mine, target in pairs:
-        link, target = Path(mine), Path(target)
+        link, target = Path(base, mine), Path(base, target)
         link.parent.mkdir(parents=True, exist_ok=True)
         temporary = link.with_name(f".{link.name}.link")
         temporary.unlink(missing_ok=True)
         temporary.symlink_to(os.path.relpath(target, link.parent))
         temporary.replace(link)
     for key, parts in (records or {}).items():
-        record = Path(STORE, key, KEY_RECORD)
+        record = Path(base, STORE, key, KEY_RECORD)
         if not record.exists():
             write_text(record, json.dumps(parts, indent=1, sort_keys=True) + "\n")
 
