@@ -71,7 +71,7 @@ rule fig08:
         png=study_report("{root}figures/fig08_{robot}_{broken}.png", "fig08", "Figures"),
         pdf="{root}figures/fig08_{robot}_{broken}.pdf",
     params:
-        settings=lambda w: study.settings(of(w), ("scene", "rrt")),
+        settings=lambda w: study.settings(of(w), ("scene",), {"rrt": None}),  # not the other examples
         code=FIGURE_CODE,
     log:
         "{root}logs/fig08_{robot}_{broken}.log",
