@@ -100,15 +100,14 @@ def test_a_deleted_trials_file_and_model_are_rebuilt_with_the_same_bytes(smoke_s
     assert [path.read_bytes() for path in shown] == before
 
 
-@pytest.mark.parametrize("records", [True, False], ids=["records", "no records"])
-def test_a_planner_overlay_plans_the_evaluation_with_or_without_snakemake_s_records(smoke_study, tmp_path, records):
-    workdir = copy_of(smoke_study, tmp_path, records)
+def test_a_planner_overlay_plans_the_evaluation_without_snakemake_s_records(smoke_study, tmp_path):
+    """With the records, test_workflow.py's planner tests; without, only the links can tell."""
+    workdir = copy_of(smoke_study, tmp_path, records=False)
     (tmp_path / "k9.yaml").write_text("rrt: {k_max: 9}\n")
     run = snakemake(workdir, "-n", overlays=[tmp_path / "k9.yaml"])
     jobs = planned(run)
-    (tmp_path / "fresh").mkdir()
-    assert jobs.get("evaluate") == planned(snakemake(tmp_path / "fresh", "-n")).get("evaluate") and \
-        not {"model", "predefined", "adapted", "taskbased"} & set(jobs), jobs
+    evaluated = len(list((smoke_study / "results/trials").rglob("*.csv")))
+    assert jobs.get("evaluate") == evaluated and not {"model", "predefined", "adapted", "taskbased"} & set(jobs), jobs
     out = run.stdout + run.stderr
     assert "evaluate in results/trials/lizard/r/: key" in out and "rrt.k_max: 8 -> 9" in out
 
@@ -121,7 +120,7 @@ def test_an_edited_file_is_shown_again_as_computed(smoke_study, tmp_path):
     shown.write_bytes(before.replace(b"True", b"False"))
     jobs = planned(snakemake(workdir, "-n"))
     assert jobs.get("view_evaluate") == 1 and not COMPUTED & set(jobs), jobs
-    run = snakemake(workdir)
+    run = snakemake(workdir, str(shown.relative_to(workdir)))
     assert run.returncode == 0, run.stderr[-3000:]
     assert shown.is_symlink() and shown.read_bytes() == before
     assert "an edited file" in run.stdout + run.stderr
