@@ -99,14 +99,17 @@ def check_commit(folder: Path, source: Path) -> str:
     return commit
 
 
-def save(workdir: Path, folder: Path, source: Path) -> list[str]:
-    """Pack the finished files not yet saved, or changed since, into the next part."""
+def save(workdir: Path, folder: Path, source: Path, beside: tuple = ()) -> list[str]:
+    """Pack the finished files not yet saved, or changed since, into the next part; a file whose
+    bytes another archive holds (`beside`: e.g. published/full, restored into the work folder
+    first) is not packed again."""
     if not (workdir / "results").is_dir():
         raise CheckpointError(f"{workdir}: no results/ to save")
     commit = check_commit(folder, source)
     saved = manifest(folder)
+    known = {digest for other in beside for digest, _ in manifest(Path(other)).values()}
     todo = [relative for relative in finished(workdir)
-            if saved.get(relative, (None,))[0] != sha256(content(workdir / relative))]
+            if saved.get(relative, (None,))[0] != (digest := sha256(content(workdir / relative))) and digest not in known]
     if not todo:
         return []
     parts = sorted(folder.glob("part*.tar.xz"))
@@ -136,15 +139,19 @@ def save(workdir: Path, folder: Path, source: Path) -> list[str]:
     return [f"{part}: {len(todo)} files, {(folder / part).stat().st_size / 2**20:.1f} MB"]
 
 
-def restore(folder: Path, workdir: Path, source: Path) -> list[str]:
-    """Unpack every part's last saved versions into a work folder that has neither results/ nor logs/."""
+def restore(folder: Path, workdir: Path, source: Path, onto: bool = False) -> list[str]:
+    """Unpack every part's last saved versions into a work folder that has neither results/ nor
+    logs/, or (`onto`) over the published study a run was saved beside, which it never overwrites."""
     saved = manifest(folder)
     if not saved:
         raise CheckpointError(f"{folder}: no {MANIFEST}: not a checkpoint")
     check_commit(folder, source)
     held = [top for top in SAVED if (workdir / top).exists()]
-    if held:
+    if held and not onto:
         raise CheckpointError(f"{workdir}/{held[0]} exists: restore fills only a work folder the machine lost")
+    clash = [p for p in saved if os.path.lexists(workdir / p) and sha256(content(workdir / p)) != saved[p][0]]
+    if clash:
+        raise CheckpointError(f"{workdir / clash[0]} exists with other bytes: nothing was restored")
     by_part: dict[str, list[str]] = {}
     for path, (_, part) in saved.items():
         by_part.setdefault(part, []).append(path)
@@ -161,9 +168,11 @@ def restore(folder: Path, workdir: Path, source: Path) -> list[str]:
                 raise CheckpointError(f"{path}: its bytes are not those saved (sha256): nothing was restored")
             os.utime(staged / path, (now, now), follow_symlinks=False)
         workdir.mkdir(parents=True, exist_ok=True)
-        for top in SAVED:
-            if (staged / top).exists():
-                os.replace(staged / top, workdir / top)
+        for path in saved:  # file by file: the folders may hold the published study's already
+            (workdir / path).parent.mkdir(parents=True, exist_ok=True)
+            if os.path.lexists(workdir / path):
+                os.remove(workdir / path)
+            os.replace(staged / path, workdir / path)
     line = f"{dt.datetime.now(dt.timezone.utc):%Y-%m-%dT%H:%M:%SZ} restored {len(saved)} files from {folder}" \
            f" ({len(by_part)} parts)\n"
     (workdir / "logs").mkdir(exist_ok=True)
@@ -178,17 +187,19 @@ def main(argv=None) -> int:
     p = sub.add_parser("save", help="pack the finished files not yet saved into a new part")
     p.add_argument("workdir", type=Path)
     p.add_argument("folder", type=Path, help="the checkpoint folder (committed)")
+    p.add_argument("--beside", nargs="*", default=(), help="archives whose files are not packed again (published/full)")
     p = sub.add_parser("restore", help="unpack a checkpoint into a work folder the machine lost")
     p.add_argument("folder", type=Path)
     p.add_argument("workdir", type=Path)
+    p.add_argument("--onto", action="store_true", help="over the published study it was saved beside")
     for p in sub.choices.values():
         p.add_argument("--source", type=Path, required=True, help="the worktree the run comes from")
     args = parser.parse_args(argv)
     try:
         if args.command == "save":
-            notes = save(args.workdir, args.folder, args.source) or [f"{args.folder}: nothing new to save"]
+            notes = save(args.workdir, args.folder, args.source, args.beside) or [f"{args.folder}: nothing new to save"]
         else:
-            notes = restore(args.folder, args.workdir, args.source)
+            notes = restore(args.folder, args.workdir, args.source, args.onto)
     except (CheckpointError, PublishError, OSError, tarfile.TarError) as error:
         print(f"checkpoint {args.command}: {error}", file=sys.stderr)
         return 1

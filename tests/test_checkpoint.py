@@ -64,6 +64,28 @@ def test_restore_gives_back_the_last_saved_bytes_with_one_modification_time(tmp_
     assert "restored 4 files" in (lost / "logs/resumes.txt").read_text().splitlines()[-1]
 
 
+def test_a_run_beside_a_published_study_saves_only_its_own_work_and_restores_over_it(tmp_path, capsys):
+    """A long run in a folder the published study was restored into: `save --beside` packs none
+    of the published bytes again, and `restore --onto` puts the run's files back over that study."""
+    source, _ = source_repo(tmp_path)
+    folder, published = work(tmp_path), tmp_path / "published"
+    checkpoint.save(folder, published, source)
+    (folder / "results/store/k2/trials/q/r/1.csv").parent.mkdir(parents=True)
+    (folder / "results/store/k2/trials/q/r/1.csv").write_text("new work")
+    run = tmp_path / "run"
+    assert checkpoint.main(["save", str(folder), str(run), "--source", str(source), "--beside", str(published)]) == 0
+    assert sorted(checkpoint.manifest(run)) == ["results/store/k2/trials/q/r/1.csv"]
+    again = tmp_path / "again"
+    checkpoint.restore(published, again, source)
+    assert checkpoint.main(["restore", str(run), str(again), "--source", str(source)]) == 1  # not a lost folder
+    assert checkpoint.main(["restore", str(run), str(again), "--source", str(source), "--onto"]) == 0
+    assert (again / "results/store/k2/trials/q/r/1.csv").read_text() == "new work"
+    assert (again / "results/store/k1/primitives/q/a/1.json").read_text() == "done"
+    (again / "results/store/k2/trials/q/r/1.csv").write_text("other")
+    assert checkpoint.main(["restore", str(run), str(again), "--source", str(source), "--onto"]) == 1
+    assert "exists with other bytes" in capsys.readouterr().err
+
+
 def test_restore_refuses_a_folder_that_holds_a_run_another_commit_or_changed_bytes(tmp_path, capsys):
     source, _ = source_repo(tmp_path)
     folder, saved = work(tmp_path), tmp_path / "checkpoint"
