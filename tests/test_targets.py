@@ -141,3 +141,14 @@ def test_deleted_links_come_back_and_a_deleted_key_folder_reruns_its_stage_and_w
     jobs = planned(snakemake(workdir, "-n"))
     assert jobs.get("taskbased") == 3 and jobs.get("evaluate") == 2, jobs  # the Lizard's m: 2 sets, and Fig. 11's row
     assert not {"model", "scene", "predefined", "adapted", "execute"} & set(jobs), jobs
+
+
+def test_touch_after_a_config_change_leaves_no_view_on_the_old_key(smoke_study, tmp_path):
+    """--touch marks the jobs done without running them: the views still link to the old key,
+    and the next run makes them (and what they need) as the config says."""
+    workdir = copy_of(smoke_study, tmp_path)
+    (tmp_path / "k9.yaml").write_text("rrt: {k_max: 9}\n")
+    touched = snakemake(workdir, "--touch", overlays=[tmp_path / "k9.yaml"])
+    assert touched.returncode == 0, touched.stderr[-3000:]
+    jobs = planned(snakemake(workdir, "-n", overlays=[tmp_path / "k9.yaml"]))
+    assert jobs.get("evaluate") == len(list((smoke_study / "results/trials").rglob("*.csv"))), jobs

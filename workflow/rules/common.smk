@@ -2,6 +2,7 @@
 import functools
 import json
 import sys
+import time
 from pathlib import Path
 
 from snakemake.logging import logger
@@ -304,10 +305,10 @@ def view_inputs(stage):
         stale = [mine for mine, target in pairs if not study.current(mine, target)]
         if stale:
             explain(stage, stale[0], pairs[0][1])
-            for mine in stale:
+            for mine in stale:  # new bytes each time: Snakemake skips a newer input of a checksum it recorded
                 marker = Path(STALE + mine)
                 marker.parent.mkdir(parents=True, exist_ok=True)
-                marker.touch()
+                marker.write_text(f"{mine} does not show {pairs[0][1]} ({time.time_ns()})\n")
                 files.append(str(marker))
         return files
     return inputs
