@@ -20,37 +20,50 @@ from modexp import study
 
 RECORD = ROOT / "tests/data/stage_bytes.json"
 # Each variant's overlay and the files it asks for: the stages its setting reads, on the Quadropod.
-Q = "results/primitives/quadropod"
+Q = "primitives/quadropod"
 VARIANTS = {
-    "chained": ("primitives: {start: chained}", [f"{Q}/predefined.json", f"{Q}/adapted/2.json", f"{Q}/taskbased/2.json"]),
-    "single": ("primitives: {taskbased_learner: single}", [f"{Q}/taskbased/2.json"]),
-    "keep": ("rrt: {exhausted: keep}", ["results/trials/quadropod/r/2.csv"]),
-    "robot": ("rrt: {turned_over: robot}", ["results/trials/quadropod/m/2.csv"]),
+    "chained": ("{primitives: {start: chained}}", [f"{Q}/predefined.json", f"{Q}/adapted/2.json", f"{Q}/taskbased/2.json"]),
+    "single": ("{primitives: {taskbased_learner: single}}", [f"{Q}/taskbased/2.json"]),
+    "keep": ("{rrt: {exhausted: keep}}", ["trials/quadropod/r/2.csv"]),
+    "robot": ("{rrt: {turned_over: robot}}", ["trials/quadropod/m/2.csv"]),
 }
 
 
-def stage_bytes(workdir: Path) -> dict[str, str]:
+def stage_bytes(workdir: Path, by_variant: bool = False) -> dict:
     """Per stage, one hash of the bytes of every stored output in the folder (not logs, benchmarks
-    or the key's record), keys told apart by their record (written by the views)."""
-    found: dict[str, list] = {}
+    or the key's record), keys told apart by their record (written by the views); `by_variant`:
+    per scenario whose folder shows the key (a key shared with the default study is not counted)."""
+    shown: dict[str, set] = {}
+    if by_variant:
+        for link in (workdir / "results/comparisons/variants").rglob("*"):
+            if link.is_symlink():
+                shown.setdefault(study.key_in(os.readlink(link)), set()).add(link.relative_to(workdir).parts[3])
+    found: dict = {}
     for record in sorted((workdir / study.STORE).glob(f"*/{study.KEY_RECORD}")):
-        stage, folder = json.loads(record.read_text())["stage"], record.parent
-        for file in sorted(folder.rglob("*")):
-            if file.is_file() and file.name != study.KEY_RECORD and file.relative_to(folder).parts[0] not in ("logs", "benchmarks"):
-                found.setdefault(stage, []).append(hashlib.sha256(file.read_bytes()).hexdigest())
-    return {stage: hashlib.sha256("".join(sorted(hashes)).encode()).hexdigest()[:16] for stage, hashes in found.items()}
+        parts, folder = json.loads(record.read_text()), record.parent
+        for variant in (shown.get(folder.name, ()) if by_variant else ["all"]):
+            for file in sorted(folder.rglob("*")):
+                if file.is_file() and file.name != study.KEY_RECORD and \
+                        file.relative_to(folder).parts[0] not in ("logs", "benchmarks"):
+                    found.setdefault(variant, {}).setdefault(parts["stage"], []).append(
+                        hashlib.sha256(file.read_bytes()).hexdigest())
+    digests = {variant: {stage: hashlib.sha256("".join(sorted(h)).encode()).hexdigest()[:16] for stage, h in stages.items()}
+               for variant, stages in found.items()}
+    return digests if by_variant else digests.get("all", {})
 
 
 @pytest.fixture(scope="module")
 def measured(smoke_study, tmp_path_factory):
+    """The variants as scenarios of one run, in one folder: each key's record names its stage."""
     bytes_of = {"default": stage_bytes(smoke_study)}
-    for name, (overlay, targets) in VARIANTS.items():
-        workdir = tmp_path_factory.mktemp(name)
-        (workdir / "overlay.yaml").write_text(overlay + "\n")
-        run = snakemake(workdir, *targets, overlays=[workdir / "overlay.yaml"])
-        assert run.returncode == 0, run.stderr[-3000:]
-        bytes_of[name] = stage_bytes(workdir)
-    return bytes_of
+    workdir = tmp_path_factory.mktemp("variants")
+    scenarios = workdir / "variants.yaml"
+    scenarios.write_text("scenarios:\n" + "".join(f"  {name}: {overlay}\n" for name, (overlay, _) in VARIANTS.items()))
+    targets = [f"results/comparisons/variants/{name}/{path}" for name, (_, paths) in VARIANTS.items() for path in paths]
+    run = snakemake(workdir, *targets, overlays=[scenarios])
+    assert run.returncode == 0, run.stderr[-3000:]
+    found = stage_bytes(workdir, by_variant=True)
+    return bytes_of | {name: found[name] for name in VARIANTS}
 
 
 def test_no_stage_s_bytes_move_under_an_unchanged_version(measured):
